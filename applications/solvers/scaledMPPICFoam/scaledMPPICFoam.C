@@ -1,0 +1,146 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | scaledMPPICFoam: scaled MP-PIC for OpenFOAM
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of scaledMPPICFoam, built on OpenFOAM.
+
+    scaledMPPICFoam is free software: you can redistribute it and/or modify
+    it under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See the file LICENSE.
+
+Application
+    scaledMPPICFoam
+
+Group
+    grpLagrangianSolvers
+
+Description
+    Transient solver for an incompressible gas and one kinematic MP-PIC
+    parcel cloud, with the volume fraction of the parcels in the gas
+    equations (four-way coupled MP-PIC, as OpenFOAM's MPPICFoam).
+
+    The cloud is basicScaledMPPICCloud (libscaledMPPIC): the packing models
+    divide the inter-particle stress on a parcel by k^m, k = n_p^(1/3), as
+    the constant/cloudProperties scaling model says (paper Eq. 35, 43).
+
+    The gas is laminar unless constant/turbulenceProperties says otherwise.
+
+Usage
+    scaledMPPICFoam [-cloud name] [-parallel]
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "singlePhaseTransportModel.H"
+#include "PhaseIncompressibleTurbulenceModel.H"
+#include "pimpleControl.H"
+#include "basicScaledMPPICCloud.H"
+#include "clockTime.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Transient solver for an incompressible gas and a scaled MP-PIC"
+        " kinematic parcel cloud (scaledMPPICFoam)."
+    );
+    argList::addOption
+    (
+        "cloud",
+        "name",
+        "Cloud name (default: kinematicCloud)"
+    );
+
+    #include "postProcess.H"
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControl.H"
+    #include "createTimeControls.H"
+    #include "createFields.H"
+    #include "initContinuityErrs.H"
+
+    clockTime runClock;
+    const scalar startTime = runTime.value();
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readTimeControls.H"
+        #include "gasCourantNo.H"
+        #include "setDeltaT.H"
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        gasTransport.correct();
+        muc = rhoc*gasTransport.nu();
+
+        Info<< "Evolving " << kinematicCloud.name() << endl;
+        kinematicCloud.evolve();
+
+        // The gas volume fraction, bounded by the packing limit
+        alphac = max(1.0 - kinematicCloud.theta(), alphacMin);
+        alphac.correctBoundaryConditions();
+        alphacf = fvc::interpolate(alphac);
+        alphaPhic = alphacf*phic;
+
+        // The parcels' momentum source: implicit part in the matrix, the
+        // explicit part as a cell force added to the flux (as MPPICFoam)
+        fvVectorMatrix cloudSU(kinematicCloud.SU(Uc));
+        volVectorField cloudVolSUSu
+        (
+            IOobject
+            (
+                "cloudVolSUSu",
+                runTime.timeName(),
+                mesh
+            ),
+            mesh,
+            dimensionedVector(cloudSU.dimensions()/dimVolume, Zero),
+            zeroGradientFvPatchVectorField::typeName
+        );
+        cloudVolSUSu.primitiveFieldRef() = -cloudSU.source()/mesh.V();
+        cloudVolSUSu.correctBoundaryConditions();
+        cloudSU.source() = Zero;
+
+        // Pressure-velocity PIMPLE corrector loop
+        while (pimple.loop())
+        {
+            #include "UcEqn.H"
+
+            // PISO loop
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+
+            if (pimple.turbCorr())
+            {
+                gasTurbulence->correct();
+            }
+        }
+
+        runTime.write();
+
+        #include "progress.H"
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

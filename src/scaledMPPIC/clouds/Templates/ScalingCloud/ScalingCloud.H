@@ -1,0 +1,120 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | scaledMPPICFoam: scaled MP-PIC for OpenFOAM
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of scaledMPPICFoam, built on OpenFOAM.
+
+    scaledMPPICFoam is free software: you can redistribute it and/or modify
+    it under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See the file LICENSE.
+
+Class
+    Foam::ScalingCloud
+
+Description
+    The cloud layer of scaledMPPICFoam, between OpenFOAM's KinematicCloud
+    and MPPICCloud:
+
+        MPPICCloud<ScalingCloud<KinematicCloud<Cloud<parcel>>>>
+
+    Being a type of its own, it gives the MPPIC sub-models (packing, damping,
+    isotropy) run-time selection tables of their own, so that our packing
+    models can take the standard names (explicit, implicit) without touching
+    the stock solver's tables. Being below MPPICCloud, it is constructed
+    before the MPPIC sub-models, which may therefore use what it owns.
+
+SourceFiles
+    ScalingCloud.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef ScalingCloud_H
+#define ScalingCloud_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class ScalingCloud Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class CloudType>
+class ScalingCloud
+:
+    public CloudType
+{
+public:
+
+    // Public typedefs
+
+        //- Type of cloud this cloud was instantiated for
+        typedef CloudType cloudType;
+
+        //- Type of parcel the cloud was instantiated for
+        typedef typename CloudType::parcelType parcelType;
+
+        //- Convenience typedef for this cloud type
+        typedef ScalingCloud<CloudType> scalingCloudType;
+
+
+    // Constructors
+
+        //- Construct given carrier fields
+        ScalingCloud
+        (
+            const word& cloudName,
+            const volScalarField& rho,
+            const volVectorField& U,
+            const volScalarField& mu,
+            const dimensionedVector& g,
+            bool readFields = true
+        );
+
+        //- Copy constructor with new name
+        ScalingCloud(ScalingCloud<CloudType>& c, const word& name);
+
+        //- Copy constructor with new name, creating a bare cloud
+        ScalingCloud
+        (
+            const fvMesh& mesh,
+            const word& name,
+            const ScalingCloud<CloudType>& c
+        );
+
+        //- No copy construct
+        ScalingCloud(const ScalingCloud&) = delete;
+
+        //- No copy assignment
+        void operator=(const ScalingCloud&) = delete;
+
+
+    //- Destructor
+    virtual ~ScalingCloud() = default;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "ScalingCloud.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,181 @@
+# -----------------------------------------------------------------------------
+# scaledMPPICFoam test helpers: small cases made from the tutorials, runs of
+# OpenFOAM commands, and a reader of ASCII OpenFOAM fields.
+# Standard library only. License: GPL-3.0-or-later (see LICENSE)
+# -----------------------------------------------------------------------------
+import math
+import os
+import re
+import shutil
+import subprocess
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+TUTORIALS = os.path.join(ROOT, 'tutorials')
+
+
+class RunError(AssertionError):
+    pass
+
+
+def run(cmd, cwd, log=None, check=True, env=None, timeout=900):
+    """Run a command in a case; write its output to log; return (rc, text)."""
+    e = dict(os.environ)
+    if env:
+        e.update(env)
+    p = subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, env=e, timeout=timeout,
+                       universal_newlines=True)
+    if log:
+        with open(os.path.join(cwd, log), 'w') as f:
+            f.write(p.stdout)
+    if check and p.returncode != 0:
+        raise RunError('%s failed (exit %d) in %s:\n%s'
+                       % (' '.join(cmd), p.returncode, cwd, p.stdout[-3000:]))
+    return p.returncode, p.stdout
+
+
+def foam_set(case, dict_path, entry, value):
+    run(['foamDictionary', '-entry', entry, '-set', str(value), dict_path],
+        cwd=case)
+
+
+def make_bed(dest, tutorial='bubblingBed1', nx=14, ny=40, height=0.4,
+             bed_height=0.2, alpha_s=0.55, n_particle=2000, d=0.00019,
+             end_time=0.02, write_interval=None, delta_t=2e-4, settings=None,
+             cloud=None, ascii=True):
+    """A small bed case from a tutorial, meshed and with its initial parcels.
+
+    settings: extra {entry: value} for system/caseSettings;
+    cloud: {entry: value} for constant/cloudProperties (foamDictionary paths).
+    """
+    shutil.copytree(os.path.join(TUTORIALS, tutorial), dest)
+    for name in ('log.blockMesh',):
+        if os.path.exists(os.path.join(dest, name)):
+            os.remove(os.path.join(dest, name))
+    shutil.copytree(os.path.join(dest, '0.orig'), os.path.join(dest, '0'))
+    s = dict(nx=nx, ny=ny, height=height, endTime=end_time, deltaT=delta_t,
+             writeInterval=write_interval or end_time)
+    s.update(settings or {})
+    for k, v in s.items():
+        foam_set(dest, 'system/caseSettings', k, v)
+    if ascii:
+        foam_set(dest, 'system/controlDict', 'writeFormat', 'ascii')
+        foam_set(dest, 'system/controlDict', 'writePrecision', 17)
+    c = {'subModels/injectionModels/initialBed/nParticle': n_particle,
+         'subModels/injectionModels/initialBed/sizeDistribution/'
+         'fixedValueDistribution/value': d}
+    c.update(cloud or {})
+    for k, v in c.items():
+        foam_set(dest, 'constant/cloudProperties', k, v)
+    run(['blockMesh'], cwd=dest, log='log.blockMesh')
+    run([os.path.join(ROOT, 'bin', 'writeBedPositions'), '-bedHeight',
+         str(bed_height), '-alphaS', str(alpha_s), '-nParticle',
+         str(n_particle), '-d', str(d)], cwd=dest, log='log.positions')
+    return dest
+
+
+# ---------------------------------------------------------------- field I/O
+_num = r'[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?'
+
+
+def _strip_comments(text):
+    text = re.sub(r'/\*.*?\*/', '', text, flags=re.S)
+    return re.sub(r'//[^\n]*', '', text)
+
+
+def _parse_values(body):
+    """Values of a list body: scalars, or tuples for vectors."""
+    if '(' in body:
+        return [tuple(float(x) for x in t.split())
+                for t in re.findall(r'\(([^()]*)\)', body)]
+    return [float(x) for x in body.split()]
+
+
+def _parse_list(text, pos):
+    """Parse 'N ( ... )' or 'N{v}' at text[pos:]; return values."""
+    m = re.compile(r'\s*(\d+)\s*([({])').match(text, pos)
+    if not m:
+        raise ValueError('no list at %d' % pos)
+    n = int(m.group(1))
+    if m.group(2) == '{':
+        end = text.index('}', m.end())
+        v = _parse_values(text[m.end():end])
+        return v*n if v else []
+    depth, i = 1, m.end()
+    while depth:
+        c = text[i]
+        depth += (c == '(') - (c == ')')
+        i += 1
+    vals = _parse_values(text[m.end():i - 1])
+    if len(vals) != n:
+        raise ValueError('list of %d read as %d values' % (n, len(vals)))
+    return vals
+
+
+def read_internal(path, ncells=None):
+    """The internal field of an ASCII vol/surface field, as a list."""
+    text = _strip_comments(open(path).read())
+    m = re.search(r'internalField\s+uniform\s+(\([^)]*\)|' + _num + r')\s*;',
+                  text)
+    if m:
+        v = _parse_values(m.group(1))
+        return v*(ncells or 1)
+    m = re.search(r'internalField\s+nonuniform\s+List<\w+>', text)
+    if not m:
+        raise ValueError('no internalField in ' + path)
+    return _parse_list(text, m.end())
+
+
+def read_cloud_field(path):
+    """An ASCII lagrangian field (the list after the FoamFile header)."""
+    text = _strip_comments(open(path).read())
+    m = re.search(r'FoamFile\s*\{[^}]*\}', text)
+    return _parse_list(text, m.end() if m else 0)
+
+
+def read_positions(path):
+    """Parcel positions of a lagrangian 'positions' file: (x, y, z)."""
+    text = _strip_comments(open(path).read())
+    m = re.search(r'FoamFile\s*\{[^}]*\}', text)
+    pos = m.end() if m else 0
+    m = re.compile(r'\s*(\d+)\s*\(').match(text, pos)
+    n = int(m.group(1))
+    rows = re.findall(r'\(\s*(' + _num + r')\s+(' + _num + r')\s+(' + _num
+                      + r')\s*\)', text[m.end():])
+    assert len(rows) == n, 'positions: %d of %d read' % (len(rows), n)
+    return [tuple(float(x) for x in r) for r in rows]
+
+
+def flat(values):
+    out = []
+    for v in values:
+        out.extend(v if isinstance(v, tuple) else (v,))
+    return out
+
+
+def max_rel_diff(a, b):
+    """max|a - b| / max|a|: the difference relative to the field's scale."""
+    fa, fb = flat(a), flat(b)
+    assert len(fa) == len(fb), 'sizes differ: %d and %d' % (len(fa), len(fb))
+    scale = max([abs(x) for x in fa] + [1e-300])
+    return max([abs(x - y) for x, y in zip(fa, fb)] + [0.0])/scale
+
+
+def latest_time(case):
+    times = []
+    for name in os.listdir(case):
+        try:
+            times.append((float(name), name))
+        except ValueError:
+            pass
+    return max(times)[1]
+
+
+def cloud_mass(time_dir, cloud='kinematicCloud'):
+    """Parcel count and solid mass sum(nParticle rho pi/6 d^3) of a time."""
+    lag = os.path.join(time_dir, 'lagrangian', cloud)
+    npc = read_cloud_field(os.path.join(lag, 'nParticle'))
+    d = read_cloud_field(os.path.join(lag, 'd'))
+    rho = read_cloud_field(os.path.join(lag, 'rho'))
+    mass = math.fsum(n*r*math.pi/6*x**3 for n, r, x in zip(npc, rho, d))
+    return len(npc), mass

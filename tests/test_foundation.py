@@ -1,0 +1,104 @@
+# -----------------------------------------------------------------------------
+# Foundation: scaledMPPICFoam reproduces the stock MPPICFoam, and runs in
+# parallel on a real METIS decomposition conserving parcels and solid mass.
+# License: GPL-3.0-or-later (see LICENSE)
+# -----------------------------------------------------------------------------
+import math
+import os
+import re
+import shutil
+
+import foamcase as fc
+
+FIELDS = ['U.air', 'p', 'phi.air', 'alpha.air']
+CLOUD_FIELDS = ['U', 'd', 'nParticle', 'UCorrect']
+
+
+def compare_runs(a, b, time):
+    """Largest relative difference of each gas and cloud field at a time."""
+    out = {}
+    for f in FIELDS:
+        out[f] = fc.max_rel_diff(fc.read_internal(os.path.join(a, time, f)),
+                                 fc.read_internal(os.path.join(b, time, f)))
+    for f in CLOUD_FIELDS:
+        lag = os.path.join(time, 'lagrangian', 'kinematicCloud', f)
+        out['cloud ' + f] = fc.max_rel_diff(
+            fc.read_cloud_field(os.path.join(a, lag)),
+            fc.read_cloud_field(os.path.join(b, lag)))
+    out['cloud positions'] = fc.max_rel_diff(
+        fc.read_positions(os.path.join(a, time, 'lagrangian', 'kinematicCloud',
+                                       'positions')),
+        fc.read_positions(os.path.join(b, time, 'lagrangian', 'kinematicCloud',
+                                       'positions')))
+    return out
+
+
+def test_matches_stock_MPPICFoam(tmp_path):
+    """Same case, same steps: our solver and /usr/bin/MPPICFoam agree to
+    round-off in every gas and cloud field."""
+    ours = fc.make_bed(str(tmp_path/'ours'), end_time=0.03)
+    stock = str(tmp_path/'stock')
+    shutil.copytree(ours, stock)
+    fc.run(['scaledMPPICFoam'], cwd=ours, log='log.scaledMPPICFoam')
+    fc.run(['/usr/bin/MPPICFoam'], cwd=stock, log='log.MPPICFoam')
+    t = fc.latest_time(ours)
+    assert t == fc.latest_time(stock) and float(t) > 0
+    diffs = compare_runs(ours, stock, t)
+    worst = max(diffs, key=diffs.get)
+    print('largest relative difference after %s s: %s %.3g'
+          % (t, worst, diffs[worst]))
+    for name, d in sorted(diffs.items()):
+        print('    %-18s %.3g' % (name, d))
+    # the parcels moved: the comparison is not of two untouched beds
+    u = fc.flat(fc.read_cloud_field(os.path.join(
+        ours, t, 'lagrangian', 'kinematicCloud', 'U')))
+    assert max(abs(x) for x in u) > 1e-4
+    assert all(d < 1e-12 for d in diffs.values()), diffs
+
+
+def decomposition_of(case):
+    """The cell-to-processor list written by decomposePar -cellDist."""
+    return fc.read_internal(os.path.join(case, '0', 'cellDist'))
+
+
+def test_metis_decomposition_is_real(tmp_path):
+    """decomposePar with method metis loads our libmetisDecomp, and Debian's
+    dummy (the fallback) would have refused."""
+    case = fc.make_bed(str(tmp_path/'bed'))
+    _, out = fc.run(['decomposePar', '-cellDist'], cwd=case,
+                    log='log.decomposePar', env={'LD_DEBUG': 'libs'})
+    loaded = re.findall(r'calling init: (\S*libmetisDecomp\.so)', out)
+    assert loaded, 'libmetisDecomp was not loaded'
+    assert all(p.startswith(os.environ['FOAM_USER_LIBBIN']) for p in loaded), loaded
+    assert 'Selecting decompositionMethod metis' in out
+    cells = decomposition_of(case)
+    n0 = sum(1 for c in cells if c == 0)
+    assert abs(n0 - (len(cells) - n0)) <= 0.05*len(cells)
+    # Without the user library folder the dummy is found, and it fails
+    rc, out = fc.run(['decomposePar', '-force'], cwd=case, check=False,
+                     env={'LD_LIBRARY_PATH': ''})
+    assert rc != 0 and 'dummy' in out
+
+
+def test_parallel_metis_conserves_parcels_and_mass(tmp_path):
+    """decomposePar (metis), mpirun -np 2 -parallel, reconstructPar: the
+    parcels and the solid mass are those of the initial bed."""
+    case = fc.make_bed(str(tmp_path/'bed'), end_time=0.03)
+    positions = fc.read_cloud_field(os.path.join(
+        case, 'constant', 'kinematicCloudPositions'))
+    n0 = len(positions)
+    mass0 = n0*2000*2500*math.pi/6*0.00019**3
+    fc.run(['decomposePar'], cwd=case, log='log.decomposePar')
+    fc.run(['mpirun', '-np', '2', 'scaledMPPICFoam', '-parallel'], cwd=case,
+           log='log.scaledMPPICFoam')
+    fc.run(['reconstructPar', '-latestTime'], cwd=case, log='log.reconstructPar')
+    t = fc.latest_time(case)
+    assert abs(float(t) - 0.03) < 1e-9
+    n, mass = fc.cloud_mass(os.path.join(case, t))
+    print('parcels %d -> %d, solid mass %.12g -> %.12g kg' % (n0, n, mass0, mass))
+    assert n == n0
+    assert abs(mass - mass0) <= 1e-12*mass0
+    # both ranks carried parcels
+    for proc in ('processor0', 'processor1'):
+        k, _ = fc.cloud_mass(os.path.join(case, proc, t))
+        assert 0 < k < n
