@@ -36,7 +36,8 @@ def compare_runs(a, b, time):
 def test_matches_stock_MPPICFoam(tmp_path):
     """Same case, same steps: our solver and /usr/bin/MPPICFoam agree to
     round-off in every gas and cloud field."""
-    ours = fc.make_bed(str(tmp_path/'ours'), end_time=0.03)
+    ours = fc.make_bed(str(tmp_path/'ours'), end_time=0.03,
+                       cloud={'subModels/scalingModel': 'none'})
     stock = str(tmp_path/'stock')
     shutil.copytree(ours, stock)
     fc.run(['scaledMPPICFoam'], cwd=ours, log='log.scaledMPPICFoam')

@@ -28,7 +28,7 @@ Description
 
     Info<< "Progress: t = " << runTime.timeName()
         << " / " << runTime.endTime().value()
-        << " s (" << label(100*(1 - todo/max(done + todo, SMALL))) << "%)"
+        << " s (" << label(100*done/max(done + todo, SMALL) + 0.5) << "%)"
         << ", parcels " << returnReduce(kinematicCloud.size(), sumOp<label>())
         << ", Co max " << CoNum
         << ", wall " << label(wall) << " s"

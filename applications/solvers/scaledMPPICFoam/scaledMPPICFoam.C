@@ -72,6 +72,10 @@ int main(int argc, char *argv[])
     clockTime runClock;
     const scalar startTime = runTime.value();
 
+    // The parcel scaling is reported once there are parcels (the initial
+    // bed is injected in the first step)
+    bool scalingReported = false;
+
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())
@@ -89,6 +93,16 @@ int main(int argc, char *argv[])
 
         Info<< "Evolving " << kinematicCloud.name() << endl;
         kinematicCloud.evolve();
+
+        if
+        (
+            !scalingReported
+         && returnReduce(kinematicCloud.size(), sumOp<label>()) > 0
+        )
+        {
+            kinematicCloud.scalingModel().report();
+            scalingReported = true;
+        }
 
         // The gas volume fraction, bounded by the packing limit
         alphac = max(1.0 - kinematicCloud.theta(), alphacMin);

@@ -30,7 +30,15 @@ Foam::ScalingCloud<CloudType>::ScalingCloud
     bool readFields
 )
 :
-    CloudType(cloudName, rho, U, mu, g, readFields)
+    CloudType(cloudName, rho, U, mu, g, readFields),
+    scalingModel_
+    (
+        ScalingModel<ScalingCloud<CloudType>>::New
+        (
+            this->subModelProperties(),
+            *this
+        )
+    )
 {}
 
 
@@ -41,7 +49,8 @@ Foam::ScalingCloud<CloudType>::ScalingCloud
     const word& name
 )
 :
-    CloudType(c, name)
+    CloudType(c, name),
+    scalingModel_(c.scalingModel_->clone())
 {}
 
 
@@ -53,7 +62,8 @@ Foam::ScalingCloud<CloudType>::ScalingCloud
     const ScalingCloud<CloudType>& c
 )
 :
-    CloudType(mesh, name, c)
+    CloudType(mesh, name, c),
+    scalingModel_(nullptr)
 {}
 
 

@@ -26,7 +26,9 @@ Description
     isotropy) run-time selection tables of their own, so that our packing
     models can take the standard names (explicit, implicit) without touching
     the stock solver's tables. Being below MPPICCloud, it is constructed
-    before the MPPIC sub-models, which may therefore use what it owns.
+    before the MPPIC sub-models, which may therefore use what it owns:
+    the scaling model (subModels/scalingModel) that gives the packing
+    models the factor 1/k^m of a parcel (see ScalingModel).
 
 SourceFiles
     ScalingCloud.C
@@ -38,6 +40,7 @@ SourceFiles
 
 #include "fvMesh.H"
 #include "volFields.H"
+#include "ScalingModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -53,6 +56,12 @@ class ScalingCloud
 :
     public CloudType
 {
+    // Private data
+
+        //- The scaling of the inter-particle force with n_p
+        autoPtr<ScalingModel<ScalingCloud<CloudType>>> scalingModel_;
+
+
 public:
 
     // Public typedefs
@@ -100,6 +109,15 @@ public:
 
     //- Destructor
     virtual ~ScalingCloud() = default;
+
+
+    // Member Functions
+
+        //- The scaling model
+        const ScalingModel<ScalingCloud<CloudType>>& scalingModel() const
+        {
+            return *scalingModel_;
+        }
 };
 
 

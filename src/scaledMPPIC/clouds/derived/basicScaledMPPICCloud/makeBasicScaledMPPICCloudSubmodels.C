@@ -14,9 +14,11 @@ License
     option) any later version. See the file LICENSE.
 
 Description
-    Run-time selection tables and models of basicScaledMPPICCloud's MPPIC
-    sub-models. Forces, injection, patch interaction and the other kinematic
-    sub-models are those of OpenFOAM's kinematic cloud, in its library.
+    Run-time selection tables and models of basicScaledMPPICCloud: the
+    scaling models, and its MPPIC sub-models (packing with our scaled
+    explicit and implicit models, OpenFOAM's damping and isotropy models).
+    Forces, injection, patch interaction and the other kinematic sub-models
+    are those of OpenFOAM's kinematic cloud, in its library.
 
 \*---------------------------------------------------------------------------*/
 
@@ -27,12 +29,35 @@ Description
 
 #include "makeMPPICParcelDampingModels.H"
 #include "makeMPPICParcelIsotropyModels.H"
-#include "makeMPPICParcelPackingModels.H"
+
+#include "NoPacking.H"
+#include "ScaledExplicit.H"
+#include "ScaledImplicit.H"
+
+#include "NoScaling.H"
+#include "Similarity.H"
+#include "PowerScaling.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+makeScalingModel(basicScaledMPPICCloud);
+makeScalingModelType(NoScaling, basicScaledMPPICCloud);
+makeScalingModelType(Similarity, basicScaledMPPICCloud);
+makeScalingModelType(PowerScaling, basicScaledMPPICCloud);
+
 makeMPPICParcelDampingModels(basicScaledMPPICCloud);
 makeMPPICParcelIsotropyModels(basicScaledMPPICCloud);
-makeMPPICParcelPackingModels(basicScaledMPPICCloud);
+
+makePackingModel(basicScaledMPPICCloud);
+makePackingModelType(NoPacking, basicScaledMPPICCloud);
+makePackingModelType(ScaledExplicit, basicScaledMPPICCloud);
+makePackingModelType(ScaledImplicit, basicScaledMPPICCloud);
+
+// The base of ScaledImplicit, not selectable itself, needs its type name
+defineNamedTemplateTypeNameAndDebug
+(
+    Foam::PackingModels::Implicit<MPPICCloudType>,
+    0
+);
 
 // ************************************************************************* //

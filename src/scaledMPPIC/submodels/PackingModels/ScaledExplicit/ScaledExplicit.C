@@ -1,0 +1,164 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | scaledMPPICFoam: scaled MP-PIC for OpenFOAM
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of scaledMPPICFoam, built on OpenFOAM.
+
+    scaledMPPICFoam is free software: you can redistribute it and/or modify
+    it under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See the file LICENSE.
+
+\*---------------------------------------------------------------------------*/
+
+#include "ScaledExplicit.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::PackingModels::ScaledExplicit<CloudType>::ScaledExplicit
+(
+    const dictionary& dict,
+    CloudType& owner
+)
+:
+    PackingModel<CloudType>(dict, owner, typeName),
+    volumeAverage_(nullptr),
+    uAverage_(nullptr),
+    stressAverage_(nullptr),
+    correctionLimiting_
+    (
+        CorrectionLimitingMethod::New
+        (
+            this->coeffDict().subDict(CorrectionLimitingMethod::typeName)
+        )
+    )
+{}
+
+
+template<class CloudType>
+Foam::PackingModels::ScaledExplicit<CloudType>::ScaledExplicit
+(
+    const ScaledExplicit<CloudType>& cm
+)
+:
+    PackingModel<CloudType>(cm),
+    volumeAverage_(cm.volumeAverage_),
+    uAverage_(cm.uAverage_),
+    stressAverage_(cm.stressAverage_.valid() ? cm.stressAverage_->clone() : nullptr),
+    correctionLimiting_(cm.correctionLimiting_->clone())
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::PackingModels::ScaledExplicit<CloudType>::cacheFields
+(
+    const bool store
+)
+{
+    PackingModel<CloudType>::cacheFields(store);
+
+    if (!store)
+    {
+        volumeAverage_ = nullptr;
+        uAverage_ = nullptr;
+        stressAverage_.clear();
+        return;
+    }
+
+    const fvMesh& mesh = this->owner().mesh();
+    const word& cloudName = this->owner().name();
+
+    // The cloud's averages, made by the parcels' tracking data
+    volumeAverage_ =
+        &mesh.lookupObject<AveragingMethod<scalar>>(cloudName + ":volumeAverage");
+    uAverage_ =
+        &mesh.lookupObject<AveragingMethod<vector>>(cloudName + ":uAverage");
+    const auto& rhoAverage =
+        mesh.lookupObject<AveragingMethod<scalar>>(cloudName + ":rhoAverage");
+    const auto& uSqrAverage =
+        mesh.lookupObject<AveragingMethod<scalar>>(cloudName + ":uSqrAverage");
+
+    stressAverage_.reset
+    (
+        AveragingMethod<scalar>::New
+        (
+            IOobject
+            (
+                cloudName + ":stressAverage",
+                this->owner().db().time().timeName(),
+                mesh
+            ),
+            this->owner().solution().dict(),
+            mesh
+        ).ptr()
+    );
+
+    stressAverage_() =
+        this->particleStressModel_->tau
+        (
+            *volumeAverage_,
+            rhoAverage,
+            uSqrAverage
+        )();
+}
+
+
+template<class CloudType>
+Foam::vector
+Foam::PackingModels::ScaledExplicit<CloudType>::stressCorrection
+(
+    typename CloudType::parcelType& p,
+    const scalar deltaT
+) const
+{
+    const tetIndices tetIs(p.currentTetIndices());
+
+    const scalar alpha =
+        volumeAverage_->interpolate(p.coordinates(), tetIs);
+    const vector alphaGrad =
+        volumeAverage_->interpolateGrad(p.coordinates(), tetIs);
+    const vector uMean = uAverage_->interpolate(p.coordinates(), tetIs);
+    const vector tauGrad =
+        stressAverage_->interpolateGrad(p.coordinates(), tetIs);
+
+    // Only a parcel moving up the volume fraction gradient is corrected
+    if (((p.U() - uMean) & alphaGrad) > 0)
+    {
+        // 1/k^m of this parcel: the scaled inter-particle force (Eq. 43)
+        return
+            this->owner().scalingModel().factor(p.nParticle())
+           *(-deltaT*tauGrad/(p.rho()*alpha));
+    }
+
+    return Zero;
+}
+
+
+template<class CloudType>
+Foam::vector
+Foam::PackingModels::ScaledExplicit<CloudType>::velocityCorrection
+(
+    typename CloudType::parcelType& p,
+    const scalar deltaT
+) const
+{
+    const tetIndices tetIs(p.currentTetIndices());
+    const vector uMean = uAverage_->interpolate(p.coordinates(), tetIs);
+
+    return correctionLimiting_->limitedVelocity
+    (
+        p.U(),
+        stressCorrection(p, deltaT),
+        uMean
+    );
+}
+
+
+// ************************************************************************* //
