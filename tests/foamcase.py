@@ -179,3 +179,29 @@ def cloud_mass(time_dir, cloud='kinematicCloud'):
     rho = read_cloud_field(os.path.join(lag, 'rho'))
     mass = math.fsum(n*r*math.pi/6*x**3 for n, r, x in zip(npc, rho, d))
     return len(npc), mass
+
+
+ERGUN_WEN_YU = '''        ErgunWenYuDrag
+        {
+            alphac      alpha.air;
+        }
+'''
+
+
+def set_drag(case, text):
+    """Replace the tutorial's drag entry of particleForces by text."""
+    path = os.path.join(case, 'constant', 'cloudProperties')
+    s = open(path).read()
+    i = s.index('particleForces')
+    j = re.compile(r'gravity\s*;').search(s, i).start()
+    k = s.index('{', i)
+    s = s[:k + 1] + '\n' + text + '        ' + s[j:]
+    open(path, 'w').write(s)
+
+
+def emms_drag(hd_text, exponent=None):
+    """The text of an EMMSBubbling entry with an HdModel dictionary body."""
+    e = '' if exponent is None else '            WenYuExponent %s;\n' % exponent
+    return ('        EMMSBubbling\n        {\n            alphac alpha.air;\n'
+            + e + '            HdModel\n            {\n' + hd_text
+            + '\n            }\n        }\n')

@@ -34,6 +34,8 @@ Description
 #include "ScaledExplicit.H"
 #include "ScaledImplicit.H"
 
+#include "EMMSBubblingDragForce.H"
+
 #include "NoScaling.H"
 #include "Similarity.H"
 #include "PowerScaling.H"
@@ -44,6 +46,9 @@ makeScalingModel(basicScaledMPPICCloud);
 makeScalingModelType(NoScaling, basicScaledMPPICCloud);
 makeScalingModelType(Similarity, basicScaledMPPICCloud);
 makeScalingModelType(PowerScaling, basicScaledMPPICCloud);
+
+// Into OpenFOAM's force table of the kinematic cloud (a name of our own)
+makeParticleForceModelType(EMMSBubblingDragForce, basicScaledMPPICCloud);
 
 makeMPPICParcelDampingModels(basicScaledMPPICCloud);
 makeMPPICParcelIsotropyModels(basicScaledMPPICCloud);

@@ -74,8 +74,10 @@ public:
         if (!std::isfinite(exponent_) || exponent_ < 0)
         {
             FatalIOErrorInFunction(coeffs)
-                << "Invalid exponent " << exponent_ << " in dictionary "
-                << coeffs.name() << nl
+                << "Invalid exponent " << exponent_ << " in subModels/"
+                << coeffs.dictName() << nl;
+            this->whereToLook(FatalIOError, coeffs);
+            FatalIOError
                 << "    The power scaling model divides the inter-particle"
                 << " force by k^exponent:" << nl
                 << "    exponent must be finite and >= 0 (0: none,"

@@ -55,8 +55,10 @@ Foam::ScalingModel<CloudType>::New
     if (!dict.found(typeName))
     {
         FatalIOErrorInFunction(dict)
-            << "Missing keyword " << typeName << " in dictionary "
-            << dict.name() << nl
+            << "Missing keyword " << typeName << " in the cloud's subModels"
+            << nl;
+        whereToLook(FatalIOError, dict);
+        FatalIOError
             << "    It selects how the inter-particle force on a parcel"
             << " scales with its n_p." << nl
             << "Valid " << typeName << " types:" << nl
@@ -72,7 +74,10 @@ Foam::ScalingModel<CloudType>::New
     {
         FatalIOErrorInFunction(dict)
             << "Unknown " << typeName << " type " << modelType
-            << " in dictionary " << dict.name() << nl << nl
+            << " in the cloud's subModels" << nl;
+        whereToLook(FatalIOError, dict);
+        FatalIOError
+            << nl
             << "Valid " << typeName << " types:" << nl
             << dictionaryConstructorTablePtr_->sortedToc()
             << exit(FatalIOError);

@@ -1,0 +1,100 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | scaledMPPICFoam: scaled MP-PIC for OpenFOAM
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of scaledMPPICFoam, built on OpenFOAM.
+
+    scaledMPPICFoam is free software: you can redistribute it and/or modify
+    it under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See the file LICENSE.
+
+Application
+    Test-scaledPackingCorrection
+
+Description
+    Unit check of the explicit packing model: reads a case's cloud at a time,
+    builds the averages as the cloud does before packing, and writes each
+    parcel's correction before limiting (stressCorrection) to
+    postProcessing/packingCorrection/<time>/<scalingModel>.dat as
+        origProcId origId nParticle dUx dUy dUz
+    so that runs with different scaling models can be compared parcel by
+    parcel.
+
+Usage
+    Test-scaledPackingCorrection [-time <t> | -latestTime]
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "singlePhaseTransportModel.H"
+#include "basicScaledMPPICCloud.H"
+#include "ScaledExplicit.H"
+#include "OFstream.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    timeSelector::addOptions(true, false);
+    #include "setRootCase.H"
+    #include "createTime.H"
+
+    instantList times = timeSelector::select0(runTime, args);
+    #include "createMesh.H"
+
+    for (const instant& t : times)
+    {
+        runTime.setTime(t, 0);
+        Info<< "Time = " << runTime.timeName() << endl;
+        mesh.readUpdate();
+
+        #include "createTestCloud.H"
+
+        const auto& packing =
+            refCast<const PackingModels::ScaledExplicit<basicScaledMPPICCloud>>
+            (
+                cloud.packingModel()
+            );
+
+        // The averages and the stress field, as the cloud makes them
+        basicScaledMPPICCloud::parcelType::trackingData td(cloud);
+        td.updateAverages(cloud);
+        cloud.packingModel().cacheFields(true);
+
+        const fileName dir
+        (
+            runTime.globalPath()/"postProcessing"/"packingCorrection"
+           /runTime.timeName()
+        );
+        mkDir(dir);
+        OFstream os(dir/(cloud.scalingModel().modelType() + ".dat"));
+        os.precision(17);
+
+        label nCorrected = 0;
+        for (auto& p : cloud)
+        {
+            const vector dU = packing.stressCorrection(p, runTime.deltaTValue());
+            if (mag(dU) > 0)
+            {
+                ++nCorrected;
+            }
+            os  << p.origProc() << ' ' << p.origId() << ' ' << p.nParticle()
+                << ' ' << dU.x() << ' ' << dU.y() << ' ' << dU.z() << nl;
+        }
+        cloud.packingModel().cacheFields(false);
+
+        Info<< "    " << cloud.size() << " parcels, " << nCorrected
+            << " with a correction, written to " << os.name() << nl << endl;
+    }
+
+    Info<< "End\n" << endl;
+    return 0;
+}
+
+
+// ************************************************************************* //
