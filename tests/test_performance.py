@@ -1,0 +1,40 @@
+# -----------------------------------------------------------------------------
+# Performance work must not change results: the cached dual averaging equals
+# OpenFOAM's dual averaging, in serial and on 2 METIS ranks. (Speed is
+# measured by validation/benchmark, not asserted here.)
+# License: GPL-3.0-or-later (see LICENSE)
+# -----------------------------------------------------------------------------
+import shutil
+
+import pytest
+
+import foamcase as fc
+from test_foundation import compare_runs
+
+
+@pytest.mark.parametrize('ranks', [1, 2])
+def test_dualCached_equals_dual(tmp_path, ranks):
+    cached = fc.make_bed(str(tmp_path/'cached'), end_time=0.03,
+                         cloud={'subModels/scalingModel': 'similarity',
+                                'solution/averagingMethod': 'dualCached'})
+    dual = str(tmp_path/'dual')
+    shutil.copytree(cached, dual)
+    fc.foam_set(dual, 'constant/cloudProperties', 'solution/averagingMethod', 'dual')
+    for case in (cached, dual):
+        if ranks == 1:
+            fc.run(['scaledMPPICFoam'], cwd=case, log='log.scaledMPPICFoam')
+        else:
+            fc.run(['decomposePar'], cwd=case, log='log.decomposePar')
+            fc.run(['mpirun', '-np', str(ranks), 'scaledMPPICFoam', '-parallel'],
+                   cwd=case, log='log.scaledMPPICFoam')
+            fc.run(['reconstructPar', '-latestTime'], cwd=case,
+                   log='log.reconstructPar')
+    t = fc.latest_time(cached)
+    assert t == fc.latest_time(dual) and float(t) > 0
+    log = open(tmp_path/'cached'/'log.scaledMPPICFoam').read()
+    assert 'dualCached' in open(tmp_path/'cached'/'constant'/'cloudProperties').read()
+    assert 'FOAM FATAL' not in log
+    diffs = compare_runs(cached, dual, t)
+    print('%d rank(s): largest difference dualCached/dual %.3g'
+          % (ranks, max(diffs.values())))
+    assert max(diffs.values()) == 0, diffs
