@@ -8,6 +8,12 @@ import os
 import re
 import shutil
 import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__))), 'bin'))
+from foamio import (read_internal, read_cloud_field, read_positions,  # noqa
+                    flat, max_rel_diff)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TUTORIALS = os.path.join(ROOT, 'tutorials')
@@ -67,98 +73,11 @@ def make_bed(dest, tutorial='bubblingBed1', nx=14, ny=40, height=0.4,
     c.update(cloud or {})
     for k, v in c.items():
         foam_set(dest, 'constant/cloudProperties', k, v)
+    foam_set(dest, 'system/packedBedDict', 'bedHeight', bed_height)
+    foam_set(dest, 'system/packedBedDict', 'alphaS', alpha_s)
     run(['blockMesh'], cwd=dest, log='log.blockMesh')
-    run([os.path.join(ROOT, 'bin', 'writeBedPositions'), '-bedHeight',
-         str(bed_height), '-alphaS', str(alpha_s), '-nParticle',
-         str(n_particle), '-d', str(d)], cwd=dest, log='log.positions')
+    run(['packedBed'], cwd=dest, log='log.packedBed')
     return dest
-
-
-# ---------------------------------------------------------------- field I/O
-_num = r'[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?'
-
-
-def _strip_comments(text):
-    text = re.sub(r'/\*.*?\*/', '', text, flags=re.S)
-    return re.sub(r'//[^\n]*', '', text)
-
-
-def _parse_values(body):
-    """Values of a list body: scalars, or tuples for vectors."""
-    if '(' in body:
-        return [tuple(float(x) for x in t.split())
-                for t in re.findall(r'\(([^()]*)\)', body)]
-    return [float(x) for x in body.split()]
-
-
-def _parse_list(text, pos):
-    """Parse 'N ( ... )' or 'N{v}' at text[pos:]; return values."""
-    m = re.compile(r'\s*(\d+)\s*([({])').match(text, pos)
-    if not m:
-        raise ValueError('no list at %d' % pos)
-    n = int(m.group(1))
-    if m.group(2) == '{':
-        end = text.index('}', m.end())
-        v = _parse_values(text[m.end():end])
-        return v*n if v else []
-    depth, i = 1, m.end()
-    while depth:
-        c = text[i]
-        depth += (c == '(') - (c == ')')
-        i += 1
-    vals = _parse_values(text[m.end():i - 1])
-    if len(vals) != n:
-        raise ValueError('list of %d read as %d values' % (n, len(vals)))
-    return vals
-
-
-def read_internal(path, ncells=None):
-    """The internal field of an ASCII vol/surface field, as a list."""
-    text = _strip_comments(open(path).read())
-    m = re.search(r'internalField\s+uniform\s+(\([^)]*\)|' + _num + r')\s*;',
-                  text)
-    if m:
-        v = _parse_values(m.group(1))
-        return v*(ncells or 1)
-    m = re.search(r'internalField\s+nonuniform\s+List<\w+>', text)
-    if not m:
-        raise ValueError('no internalField in ' + path)
-    return _parse_list(text, m.end())
-
-
-def read_cloud_field(path):
-    """An ASCII lagrangian field (the list after the FoamFile header)."""
-    text = _strip_comments(open(path).read())
-    m = re.search(r'FoamFile\s*\{[^}]*\}', text)
-    return _parse_list(text, m.end() if m else 0)
-
-
-def read_positions(path):
-    """Parcel positions of a lagrangian 'positions' file: (x, y, z)."""
-    text = _strip_comments(open(path).read())
-    m = re.search(r'FoamFile\s*\{[^}]*\}', text)
-    pos = m.end() if m else 0
-    m = re.compile(r'\s*(\d+)\s*\(').match(text, pos)
-    n = int(m.group(1))
-    rows = re.findall(r'\(\s*(' + _num + r')\s+(' + _num + r')\s+(' + _num
-                      + r')\s*\)', text[m.end():])
-    assert len(rows) == n, 'positions: %d of %d read' % (len(rows), n)
-    return [tuple(float(x) for x in r) for r in rows]
-
-
-def flat(values):
-    out = []
-    for v in values:
-        out.extend(v if isinstance(v, tuple) else (v,))
-    return out
-
-
-def max_rel_diff(a, b):
-    """max|a - b| / max|a|: the difference relative to the field's scale."""
-    fa, fb = flat(a), flat(b)
-    assert len(fa) == len(fb), 'sizes differ: %d and %d' % (len(fa), len(fb))
-    scale = max([abs(x) for x in fa] + [1e-300])
-    return max([abs(x - y) for x, y in zip(fa, fb)] + [0.0])/scale
 
 
 def latest_time(case):
@@ -197,6 +116,18 @@ def set_drag(case, text):
     k = s.index('{', i)
     s = s[:k + 1] + '\n' + text + '        ' + s[j:]
     open(path, 'w').write(s)
+
+
+def stock_compatible(case):
+    """Only what the stock MPPICFoam also has: Ergun/Wen-Yu drag, dual
+    averaging, no solidsFields, no function objects."""
+    set_drag(case, ERGUN_WEN_YU)
+    cp = 'constant/cloudProperties'
+    foam_set(case, cp, 'solution/averagingMethod', 'dual')
+    run(['foamDictionary', '-entry', 'cloudFunctions/solidsFields', '-remove',
+         cp], cwd=case)
+    run(['foamDictionary', '-entry', 'functions', '-remove',
+         'system/controlDict'], cwd=case)
 
 
 def emms_drag(hd_text, exponent=None):

@@ -143,7 +143,7 @@ def test_correlation_and_equivalent_table_agree(bed):
 def test_constant_one_and_exponent_2_65_is_stock_ErgunWenYu(tmp_path):
     ours = fc.make_bed(str(tmp_path/'emms'), end_time=0.03,
                        cloud={'subModels/scalingModel': 'none'})
-    fc.set_drag(ours, fc.ERGUN_WEN_YU)
+    fc.stock_compatible(ours)
     stock = str(tmp_path/'stock')
     shutil.copytree(ours, stock)
     fc.set_drag(ours, fc.emms_drag('type constant; value 1;', 2.65))

@@ -38,7 +38,7 @@ def test_matches_stock_MPPICFoam(tmp_path):
     round-off in every gas and cloud field."""
     ours = fc.make_bed(str(tmp_path/'ours'), end_time=0.03,
                        cloud={'subModels/scalingModel': 'none'})
-    fc.set_drag(ours, fc.ERGUN_WEN_YU)      # a drag the stock solver has
+    fc.stock_compatible(ours)               # what the stock solver has
     stock = str(tmp_path/'stock')
     shutil.copytree(ours, stock)
     fc.run(['scaledMPPICFoam'], cwd=ours, log='log.scaledMPPICFoam')

@@ -41,7 +41,7 @@ def test_implicit_packing_none_matches_stock(tmp_path):
     ours = fc.make_bed(str(tmp_path/'ours'), end_time=0.03,
                        cloud={'subModels/scalingModel': 'none',
                               'subModels/packingModel': 'implicit'})
-    fc.set_drag(ours, fc.ERGUN_WEN_YU)      # a drag the stock solver has
+    fc.stock_compatible(ours)               # what the stock solver has
     stock = str(tmp_path/'stock')
     shutil.copytree(ours, stock)
     t = run_solver(ours)

@@ -15,12 +15,27 @@ License
 
 Description
     One line a step that a person can follow on a long run: simulated time
-    against end time, parcels, Courant number, wall time and time left.
+    against end time, parcels, bed height, Courant number, wall time and
+    time left.
     Starts with "Progress:" so that it can be filtered from the log.
 
 \*---------------------------------------------------------------------------*/
 
 {
+    // Bed height: the highest cell centre with eps_s > 0.1, above the
+    // lowest point of the mesh (meshBottom), along up = -g/|g|
+    scalar bedTop = -GREAT;
+    forAll(alphac, celli)
+    {
+        if (alphac[celli] < 0.9)
+        {
+            bedTop = max(bedTop, mesh.C()[celli] & up);
+        }
+    }
+    reduce(bedTop, maxOp<scalar>());
+    const scalar bedHeight =
+        (bedTop > -GREAT) ? bedTop - meshBottom : 0;
+
     const scalar wall = runClock.elapsedTime();
     const scalar done = runTime.value() - startTime;
     const scalar todo = runTime.endTime().value() - runTime.value();
@@ -30,6 +45,7 @@ Description
         << " / " << runTime.endTime().value()
         << " s (" << label(100*done/max(done + todo, SMALL) + 0.5) << "%)"
         << ", parcels " << returnReduce(kinematicCloud.size(), sumOp<label>())
+        << ", bed " << bedHeight << " m"
         << ", Co max " << CoNum
         << ", wall " << label(wall) << " s"
         << ", left " << label(left) << " s" << nl << endl;

@@ -72,6 +72,10 @@ int main(int argc, char *argv[])
     clockTime runClock;
     const scalar startTime = runTime.value();
 
+    // For the bed height of the progress line
+    const vector up(-g.value()/max(mag(g.value()), VSMALL));
+    const scalar meshBottom = gMin(mesh.points() & up);
+
     // The parcel scaling is reported once there are parcels (the initial
     // bed is injected in the first step)
     bool scalingReported = false;

@@ -35,6 +35,7 @@ Description
 #include "ScaledImplicit.H"
 
 #include "EMMSBubblingDragForce.H"
+#include "SolidsFields.H"
 
 #include "NoScaling.H"
 #include "Similarity.H"
@@ -49,6 +50,7 @@ makeScalingModelType(PowerScaling, basicScaledMPPICCloud);
 
 // Into OpenFOAM's force table of the kinematic cloud (a name of our own)
 makeParticleForceModelType(EMMSBubblingDragForce, basicScaledMPPICCloud);
+makeCloudFunctionObjectType(SolidsFields, basicScaledMPPICCloud);
 
 makeMPPICParcelDampingModels(basicScaledMPPICCloud);
 makeMPPICParcelIsotropyModels(basicScaledMPPICCloud);

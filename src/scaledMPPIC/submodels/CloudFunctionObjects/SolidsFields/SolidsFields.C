@@ -1,0 +1,123 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | scaledMPPICFoam: scaled MP-PIC for OpenFOAM
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of scaledMPPICFoam, built on OpenFOAM.
+
+    scaledMPPICFoam is free software: you can redistribute it and/or modify
+    it under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See the file LICENSE.
+
+\*---------------------------------------------------------------------------*/
+
+#include "SolidsFields.H"
+#include "zeroGradientFvPatchFields.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::SolidsFields<CloudType>::makeFields()
+{
+    const fvMesh& mesh = this->owner().mesh();
+    const word& cloudName = this->owner().name();
+
+    alphas_.reset
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                cloudName + ":alphas",
+                mesh.time().timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::AUTO_WRITE
+            ),
+            mesh,
+            dimensionedScalar(dimless, Zero),
+            zeroGradientFvPatchScalarField::typeName
+        )
+    );
+    alphasU_.reset
+    (
+        new volVectorField
+        (
+            IOobject
+            (
+                cloudName + ":alphasU",
+                mesh.time().timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::AUTO_WRITE
+            ),
+            mesh,
+            dimensionedVector(dimVelocity, Zero),
+            zeroGradientFvPatchVectorField::typeName
+        )
+    );
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::SolidsFields<CloudType>::SolidsFields
+(
+    const dictionary& dict,
+    CloudType& owner,
+    const word& modelName
+)
+:
+    CloudFunctionObject<CloudType>(dict, owner, modelName, typeName),
+    alphas_(nullptr),
+    alphasU_(nullptr)
+{}
+
+
+template<class CloudType>
+Foam::SolidsFields<CloudType>::SolidsFields(const SolidsFields<CloudType>& sf)
+:
+    CloudFunctionObject<CloudType>(sf),
+    alphas_(nullptr),
+    alphasU_(nullptr)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::SolidsFields<CloudType>::postEvolve()
+{
+    if (!alphas_.valid())
+    {
+        makeFields();
+    }
+
+    scalarField& alphas = alphas_->primitiveFieldRef();
+    vectorField& alphasU = alphasU_->primitiveFieldRef();
+    alphas = Zero;
+    alphasU = Zero;
+
+    for (const auto& p : this->owner())
+    {
+        const scalar v = p.nParticle()*p.volume();
+        alphas[p.cell()] += v;
+        alphasU[p.cell()] += v*p.U();
+    }
+
+    const scalarField& V = this->owner().mesh().V();
+    alphas /= V;
+    alphasU /= V;
+    alphas_->correctBoundaryConditions();
+    alphasU_->correctBoundaryConditions();
+
+    CloudFunctionObject<CloudType>::postEvolve();
+}
+
+
+// ************************************************************************* //
