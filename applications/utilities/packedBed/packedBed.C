@@ -36,6 +36,11 @@ Description
     0.4 of the spacing at random (seeded: the same bed every time), at
     mid-depth in a pseudo-2-D case.
 
+    With loadField, it also writes that cell field to the start time: the
+    expected work of each cell, 1 + parcelCost (parcels in the cell), for
+    decomposePar's weightField, so that METIS balances the parcels (which
+    sit in the lower part of the bed) and not the cells alone.
+
 Usage
     packedBed
 
@@ -46,6 +51,8 @@ Usage
     bedHeight       0.5;                // m, from the bottom of the mesh
     alphaS          0.55;               // solids volume fraction
     seed            1;
+    loadField       parcelLoad;         // optional: cell weights, and
+    parcelCost      0.5;                // a parcel's work against a cell's
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
@@ -53,6 +60,7 @@ Usage
 #include "fvCFD.H"
 #include "vectorIOField.H"
 #include "Random.H"
+#include "meshSearch.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -175,6 +183,38 @@ int main(int argc, char *argv[])
     }
 
     positions.write();
+
+    word loadName;
+    if (bedDict.readIfPresent("loadField", loadName))
+    {
+        const scalar parcelCost = bedDict.get<scalar>("parcelCost");
+        volScalarField load
+        (
+            IOobject
+            (
+                loadName,
+                runTime.timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            mesh,
+            dimensionedScalar("one", dimless, 1.0),
+            zeroGradientFvPatchScalarField::typeName
+        );
+        const meshSearch search(mesh);
+        for (const point& p : positions)
+        {
+            const label celli = search.findCell(p);
+            if (celli >= 0)
+            {
+                load[celli] += parcelCost;
+            }
+        }
+        load.write();
+        Info<< "packedBed: cell weights 1 + " << parcelCost
+            << " per parcel written to " << load.objectPath() << nl << endl;
+    }
 
     Info<< "packedBed: " << n << " parcels of " << nParticle
         << " particles (d_p " << d << " m), bed " << bedHeight
