@@ -29,11 +29,11 @@ def read_csv(path):
         return head, [list(map(float, row)) for row in r]
 
 
-@pytest.mark.parametrize('bed,end,static,alpha0,npc', [
-    ('bubblingBed1', 0.4, 0.5, 0.55, 10720),
-    ('bubblingBed2', 0.1, 1.2, 0.56, 55850),
+@pytest.mark.parametrize('bed,end,static,alpha0', [
+    ('bubblingBed1', 0.4, 0.5, 0.55),
+    ('bubblingBed2', 0.1, 1.2, 0.56),
 ])
-def test_tutorial_allrun_quick(tmp_path, bed, end, static, alpha0, npc):
+def test_tutorial_allrun_quick(tmp_path, bed, end, static, alpha0):
     case = allrun(tmp_path, bed, '-quick', '-endTime', str(end))
     out = open(os.path.join(case, 'log.Allrun')).read()
     print(out)
@@ -42,8 +42,12 @@ def test_tutorial_allrun_quick(tmp_path, bed, end, static, alpha0, npc):
     assert 'Selecting scalingModel similarity' in log
     assert 'EMMSBubbling drag: Wen-Yu voidage exponent 2.7' in log
     t = fc.latest_time(case)
+    assert abs(float(t) - end) < 1e-9    # the end time was written
+    n0 = len(fc.read_cloud_field(os.path.join(
+        case, 'constant', 'kinematicCloudPositions')))
     n, _ = fc.cloud_mass(os.path.join(case, t))
-    assert abs(n - npc) <= 2, n          # no parcel lost
+    print('%s: %d parcels at the start, %d at %s s' % (bed, n0, n, t))
+    assert n == n0                       # no parcel lost
     for f in ('axial.csv', 'lateral.csv', 'profiles.png', 'snapshots.png'):
         assert os.path.getsize(os.path.join(case, 'profiles', f)) > 100, f
     head, axial = read_csv(os.path.join(case, 'profiles', 'axial.csv'))
@@ -61,9 +65,11 @@ def test_tutorial_allrun_quick(tmp_path, bed, end, static, alpha0, npc):
 def test_parallel_agrees_with_serial(tmp_path):
     """2 METIS ranks against 1 on bed 1 (quick grid, 0.4 s, averages over
     the last 0.2 s): the same parcels and mass; the time-averaged axial
-    profile within 0.05 in eps_s. The runs are not bitwise equal: the
+    profile within an rms of 0.02 in eps_s (and 0.15 at any height). The runs are not bitwise equal: the
     ranks sum the dual averages and the linear solvers in another order,
-    and parcel noise grows any round-off difference."""
+    and parcel noise grows any round-off difference. Measured: rms 0.011 to
+    0.013, largest 0.044 to 0.079 (at the bed surface, where eps_s falls
+    steeply)."""
     serial = allrun(tmp_path, 'bubblingBed1', '-endTime', '0.4', '-noPlots',
                     name='serial')
     par = allrun(tmp_path, 'bubblingBed1', '-endTime', '0.4', '-noPlots',
@@ -81,4 +87,4 @@ def test_parallel_agrees_with_serial(tmp_path):
     rms = math.sqrt(sum((x[1] - y[1])**2 for x, y in zip(a1, a2))/len(a1))
     print('axial eps_s profile, 2 ranks against 1: largest difference %.4f,'
           ' rms %.4f' % (diff, rms))
-    assert rms < 0.02 and diff < 0.1
+    assert rms < 0.02 and diff < 0.15

@@ -32,6 +32,8 @@ Usage
 
 #include "fvCFD.H"
 #include "singlePhaseTransportModel.H"
+#include "PhaseIncompressibleTurbulenceModel.H"
+#include "pimpleControl.H"
 #include "basicScaledMPPICCloud.H"
 #include "EMMSBubblingDragForce.H"
 #include "OFstream.H"
@@ -44,7 +46,10 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     #include "createMesh.H"
 
-    #include "createTestCloud.H"
+    // the solver's own gas fields and cloud (kinematicCloud)
+        #include "createControl.H"
+        #include "createFields.H"
+        auto& cloud = kinematicCloud;
 
     typedef EMMSBubblingDragForce<basicScaledMPPICCloud::kinematicCloudType>
         dragType;

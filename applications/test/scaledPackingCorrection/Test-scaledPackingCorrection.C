@@ -32,6 +32,8 @@ Usage
 
 #include "fvCFD.H"
 #include "singlePhaseTransportModel.H"
+#include "PhaseIncompressibleTurbulenceModel.H"
+#include "pimpleControl.H"
 #include "basicScaledMPPICCloud.H"
 #include "ScaledExplicit.H"
 #include "OFstream.H"
@@ -53,7 +55,10 @@ int main(int argc, char *argv[])
         Info<< "Time = " << runTime.timeName() << endl;
         mesh.readUpdate();
 
-        #include "createTestCloud.H"
+        // the solver's own gas fields and cloud (kinematicCloud)
+        #include "createControl.H"
+        #include "createFields.H"
+        auto& cloud = kinematicCloud;
 
         const auto& packing =
             refCast<const PackingModels::ScaledExplicit<basicScaledMPPICCloud>>
