@@ -91,3 +91,11 @@ def max_rel_diff(a, b):
     return max([abs(x - y) for x, y in zip(fa, fb)] + [0.0])/scale
 
 
+
+
+def grid_indices(C, x0, y0, width, height, nx, ny):
+    """Column and row of each cell of a structured nx x ny grid from its
+    centre (robust to round-off in the coordinates)."""
+    ix = [min(nx - 1, max(0, int((c[0] - x0)/width*nx))) for c in C]
+    iy = [min(ny - 1, max(0, int((c[1] - y0)/height*ny))) for c in C]
+    return ix, iy

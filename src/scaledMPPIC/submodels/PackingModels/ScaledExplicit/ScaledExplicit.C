@@ -115,16 +115,15 @@ Foam::vector
 Foam::PackingModels::ScaledExplicit<CloudType>::stressCorrection
 (
     typename CloudType::parcelType& p,
-    const scalar deltaT
+    const scalar deltaT,
+    const tetIndices& tetIs,
+    const vector& uMean
 ) const
 {
-    const tetIndices tetIs(p.currentTetIndices());
-
     const scalar alpha =
         volumeAverage_->interpolate(p.coordinates(), tetIs);
     const vector alphaGrad =
         volumeAverage_->interpolateGrad(p.coordinates(), tetIs);
-    const vector uMean = uAverage_->interpolate(p.coordinates(), tetIs);
     const vector tauGrad =
         stressAverage_->interpolateGrad(p.coordinates(), tetIs);
 
@@ -143,6 +142,26 @@ Foam::PackingModels::ScaledExplicit<CloudType>::stressCorrection
 
 template<class CloudType>
 Foam::vector
+Foam::PackingModels::ScaledExplicit<CloudType>::stressCorrection
+(
+    typename CloudType::parcelType& p,
+    const scalar deltaT
+) const
+{
+    const tetIndices tetIs(p.currentTetIndices());
+
+    return stressCorrection
+    (
+        p,
+        deltaT,
+        tetIs,
+        uAverage_->interpolate(p.coordinates(), tetIs)
+    );
+}
+
+
+template<class CloudType>
+Foam::vector
 Foam::PackingModels::ScaledExplicit<CloudType>::velocityCorrection
 (
     typename CloudType::parcelType& p,
@@ -155,7 +174,7 @@ Foam::PackingModels::ScaledExplicit<CloudType>::velocityCorrection
     return correctionLimiting_->limitedVelocity
     (
         p.U(),
-        stressCorrection(p, deltaT),
+        stressCorrection(p, deltaT, tetIs, uMean),
         uMean
     );
 }

@@ -133,6 +133,16 @@ public:
             const scalar deltaT
         ) const;
 
+        //- The same, given the parcel's tetrahedron and the mean velocity
+        //  there (which velocityCorrection needs too)
+        vector stressCorrection
+        (
+            typename CloudType::parcelType& p,
+            const scalar deltaT,
+            const tetIndices& tetIs,
+            const vector& uMean
+        ) const;
+
         //- The limited velocity correction of a parcel
         virtual vector velocityCorrection
         (
