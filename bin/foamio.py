@@ -3,7 +3,9 @@
 # vol/surface fields, lagrangian fields, positions), for our scripts and tests.
 # Standard library only. License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
+import os
 import re
+import sys
 
 _num = r'[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?'
 
@@ -99,3 +101,13 @@ def grid_indices(C, x0, y0, width, height, nx, ny):
     ix = [min(nx - 1, max(0, int((c[0] - x0)/width*nx))) for c in C]
     iy = [min(ny - 1, max(0, int((c[1] - y0)/height*ny))) for c in C]
     return ix, iy
+
+
+def case_setting(case, key):
+    """A number of a case's system/caseSettings (exits naming a missing key)."""
+    text = open(os.path.join(case, 'system', 'caseSettings')).read()
+    m = re.search(r'^\s*' + key + r'\s+([-+0-9.eE]+)\s*;', text, re.M)
+    if not m:
+        sys.exit('%s: %s missing in %s/system/caseSettings'
+                 % (os.path.basename(sys.argv[0]), key, case))
+    return float(m.group(1))

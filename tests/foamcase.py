@@ -55,9 +55,6 @@ def make_bed(dest, tutorial='bubblingBed1', nx=14, ny=40, height=0.4,
     cloud: {entry: value} for constant/cloudProperties (foamDictionary paths).
     """
     shutil.copytree(os.path.join(TUTORIALS, tutorial), dest)
-    for name in ('log.blockMesh',):
-        if os.path.exists(os.path.join(dest, name)):
-            os.remove(os.path.join(dest, name))
     shutil.copytree(os.path.join(dest, '0.orig'), os.path.join(dest, '0'))
     s = dict(nx=nx, ny=ny, height=height, endTime=end_time, deltaT=delta_t,
              writeInterval=write_interval or end_time)
