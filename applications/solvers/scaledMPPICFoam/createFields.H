@@ -158,7 +158,7 @@ const scalar alphacMin
    .get<scalar>("alphaMax")
 );
 
-alphac = max(1.0 - kinematicCloud.theta(), alphacMin);
+alphac = max(1.0 - kinematicCloud.solidsFraction(), alphacMin);
 alphac.correctBoundaryConditions();
 
 surfaceScalarField alphacf("alphacf", fvc::interpolate(alphac));

@@ -139,7 +139,7 @@ int main(int argc, char *argv[])
         }
 
         // The gas volume fraction, bounded by the packing limit
-        const tmp<volScalarField> theta(kinematicCloud.theta());
+        const tmp<volScalarField> theta(kinematicCloud.solidsFraction());
         alphac = max(1.0 - theta(), alphacMin);
         alphac.correctBoundaryConditions();
         alphacf = fvc::interpolate(alphac);

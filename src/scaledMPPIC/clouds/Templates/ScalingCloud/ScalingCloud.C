@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "ScalingCloud.H"
+#include "dualDeposition.H"
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -65,6 +66,24 @@ void Foam::ScalingCloud<CloudType>::checkProperties() const
 }
 
 
+template<class CloudType>
+bool Foam::ScalingCloud<CloudType>::readSolidsFraction() const
+{
+    const dictionary& dict = this->solution().dict();
+    const word method(dict.getOrDefault<word>("solidsFraction", "cell"));
+    if (method != "cell" && method != "dual")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown solidsFraction " << method << " in the solution"
+            << " dictionary of the cloud (constant/cloudProperties)."
+            << " Valid: cell (each parcel in the cell holding it, as"
+            << " OpenFOAM), dual (deposited through the dual mesh)"
+            << exit(FatalIOError);
+    }
+    return method == "dual";
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 template<class CloudType>
@@ -86,7 +105,8 @@ Foam::ScalingCloud<CloudType>::ScalingCloud
             this->subModelProperties(),
             *this
         )
-    )
+    ),
+    dualSolidsFraction_(readSolidsFraction())
 {
     checkProperties();
 }
@@ -100,7 +120,8 @@ Foam::ScalingCloud<CloudType>::ScalingCloud
 )
 :
     CloudType(c, name),
-    scalingModel_(c.scalingModel_->clone())
+    scalingModel_(c.scalingModel_->clone()),
+    dualSolidsFraction_(c.dualSolidsFraction_)
 {}
 
 
@@ -113,8 +134,23 @@ Foam::ScalingCloud<CloudType>::ScalingCloud
 )
 :
     CloudType(mesh, name, c),
-    scalingModel_(nullptr)
+    scalingModel_(nullptr),
+    dualSolidsFraction_(c.dualSolidsFraction_)
 {}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::tmp<Foam::volScalarField>
+Foam::ScalingCloud<CloudType>::solidsFraction() const
+{
+    if (dualSolidsFraction_)
+    {
+        return dualDeposition::New(this->mesh()).solidsFraction(*this);
+    }
+    return this->theta();
+}
 
 
 // ************************************************************************* //

@@ -30,7 +30,19 @@ Description
     the scaling model (subModels/scalingModel) that gives the packing
     models the factor 1/k^m of a parcel (see ScalingModel).
     It also rejects parcel properties that would make the run meaningless
-    (rho0, alphaMax, nParticle of the injection models).
+    (rho0, alphaMax, nParticle of the injection models), and gives the gas
+    its solids volume fraction (solidsFraction()) as the case selects.
+
+Usage
+    \verbatim
+    solution
+    {
+        // cell: each parcel's volume in the cell that holds it (OpenFOAM's
+        //       theta(), the default); dual: deposited through the dual
+        //       mesh, continuous and conservative (dualDeposition)
+        solidsFraction  dual;
+    }
+    \endverbatim
 
 SourceFiles
     ScalingCloud.C
@@ -63,6 +75,9 @@ class ScalingCloud
         //- The scaling of the inter-particle force with n_p
         autoPtr<ScalingModel<ScalingCloud<CloudType>>> scalingModel_;
 
+        //- Deposit the solids fraction through the dual mesh (else: cell)
+        bool dualSolidsFraction_;
+
 
     // Private Member Functions
 
@@ -70,6 +85,9 @@ class ScalingCloud
         //  floating-point trap on): rho0 <= 0, alphaMax outside (0, 1],
         //  an injection's nParticle <= 0
         void checkProperties() const;
+
+        //- Read solution/solidsFraction (cell or dual)
+        bool readSolidsFraction() const;
 
 
 public:
@@ -128,6 +146,9 @@ public:
         {
             return *scalingModel_;
         }
+
+        //- The solids volume fraction the gas sees (solution/solidsFraction)
+        tmp<volScalarField> solidsFraction() const;
 };
 
 
