@@ -188,8 +188,9 @@ def test_more_ranks_than_the_decomposition_is_a_clear_error(base, tmp_path):
 def test_guard_stops_a_bed_of_too_large_parcels(tmp_path):
     """n_p 8000 on 5 mm cells, 2 mm deep: one parcel fills 0.57 of its cell
     (DESIGN: phi_1 above about 0.4 blew up). The guard stops the run (the
-    gas Courant number ran away in 0.016 s here; over-packing is the other
-    way it goes) with the time and the fill, and writes that time."""
+    gas Courant number ran away in 0.032 s here with the tutorial's dual
+    solids fraction, in 0.016 s with the cell one; over-packing is the
+    other way it goes) with the time and the fill, and writes that time."""
     case = fc.make_bed(str(tmp_path/'bed'), nx=28, ny=80, n_particle=8000,
                        end_time=0.1, write_interval=0.05)
     rc, out = fc.run(['scaledMPPICFoam'], cwd=case, check=False, timeout=300)

@@ -67,9 +67,10 @@ def test_parallel_agrees_with_serial(tmp_path):
     the last 0.2 s): the same parcels and mass; the time-averaged axial
     profile within an rms of 0.02 in eps_s (and 0.15 at any height). The runs are not bitwise equal: the
     ranks sum the dual averages and the linear solvers in another order,
-    and parcel noise grows any round-off difference. Measured: rms 0.011 to
-    0.013, largest 0.044 to 0.079 (at the bed surface, where eps_s falls
-    steeply)."""
+    and parcel noise grows any round-off difference. Measured with the
+    tutorial's dual solids fraction: rms 0.0045, largest 0.016; with the
+    cell one: rms 0.011 to 0.013, largest 0.044 to 0.079 (at the bed
+    surface, where eps_s falls steeply)."""
     serial = allrun(tmp_path, 'bubblingBed1', '-endTime', '0.4', '-noPlots',
                     name='serial')
     par = allrun(tmp_path, 'bubblingBed1', '-endTime', '0.4', '-noPlots',
