@@ -16,20 +16,7 @@ import os
 
 import numpy as np
 
-from foamio import read_internal, grid_indices, case_setting
-
-
-def time_dirs(case, t0=None, t1=None):
-    """Names of the case's time folders with t0 <= t <= t1, in time order."""
-    out = []
-    for name in os.listdir(case):
-        try:
-            t = float(name)
-        except ValueError:
-            continue
-        if (t0 is None or t >= t0 - 1e-9) and (t1 is None or t <= t1 + 1e-9):
-            out.append((t, name))
-    return [n for _, n in sorted(out)]
+from foamio import read_internal, grid_indices, case_setting, time_dirs
 
 
 class AxialProfiles:

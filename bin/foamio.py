@@ -1,6 +1,7 @@
 # -----------------------------------------------------------------------------
 # scaledMPPICFoam: a reader of ASCII OpenFOAM fields (internal fields of
-# vol/surface fields, lagrangian fields, positions), for our scripts and tests.
+# vol/surface fields, lagrangian fields, positions) and the time folders of a
+# case, for our scripts and tests.
 # Standard library only. License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
 import os
@@ -111,3 +112,18 @@ def case_setting(case, key):
         sys.exit('%s: %s missing in %s/system/caseSettings'
                  % (os.path.basename(sys.argv[0]), key, case))
     return float(m.group(1))
+
+
+def time_dirs(case, t0=None, t1=None):
+    """Names of the case's time folders with t0 <= t <= t1, in time order
+    (a folder whose name is not a number, e.g. <time>.incomplete, is not a
+    time)."""
+    out = []
+    for name in os.listdir(case):
+        try:
+            t = float(name)
+        except ValueError:
+            continue
+        if (t0 is None or t >= t0 - 1e-9) and (t1 is None or t <= t1 + 1e-9):
+            out.append((t, name))
+    return [n for _, n in sorted(out)]

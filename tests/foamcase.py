@@ -13,7 +13,7 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(
     os.path.abspath(__file__))), 'bin'))
 from foamio import (read_internal, read_cloud_field, read_positions,  # noqa
-                    flat, max_rel_diff)
+                    flat, max_rel_diff, time_dirs)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TUTORIALS = os.path.join(ROOT, 'tutorials')
@@ -81,14 +81,21 @@ def make_bed(dest, tutorial='bubblingBed1', nx=14, ny=40, height=0.4,
     return dest
 
 
+def run_solver(case, ranks=1):
+    """scaledMPPICFoam on a case: serially, or decomposePar, mpirun -np
+    ranks -parallel and reconstructPar of the latest time."""
+    if ranks == 1:
+        run(['scaledMPPICFoam'], cwd=case, log='log.scaledMPPICFoam')
+        return case
+    run(['decomposePar'], cwd=case, log='log.decomposePar')
+    run(['mpirun', '-np', str(ranks), 'scaledMPPICFoam', '-parallel'],
+        cwd=case, log='log.scaledMPPICFoam')
+    run(['reconstructPar', '-latestTime'], cwd=case, log='log.reconstructPar')
+    return case
+
+
 def latest_time(case):
-    times = []
-    for name in os.listdir(case):
-        try:
-            times.append((float(name), name))
-        except ValueError:
-            pass
-    return max(times)[1]
+    return time_dirs(case)[-1]
 
 
 def cloud_mass(time_dir, cloud='kinematicCloud'):

@@ -92,10 +92,7 @@ def test_parallel_metis_conserves_parcels_and_mass(tmp_path):
         case, 'constant', 'kinematicCloudPositions'))
     n0 = len(positions)
     mass0 = n0*2000*2500*math.pi/6*0.00019**3
-    fc.run(['decomposePar'], cwd=case, log='log.decomposePar')
-    fc.run(['mpirun', '-np', '2', 'scaledMPPICFoam', '-parallel'], cwd=case,
-           log='log.scaledMPPICFoam')
-    fc.run(['reconstructPar', '-latestTime'], cwd=case, log='log.reconstructPar')
+    fc.run_solver(case, ranks=2)
     t = fc.latest_time(case)
     assert abs(float(t) - 0.03) < 1e-9
     n, mass = fc.cloud_mass(os.path.join(case, t))

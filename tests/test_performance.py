@@ -21,14 +21,7 @@ def test_dualCached_equals_dual(tmp_path, ranks):
     shutil.copytree(cached, dual)
     fc.foam_set(dual, 'constant/cloudProperties', 'solution/averagingMethod', 'dual')
     for case in (cached, dual):
-        if ranks == 1:
-            fc.run(['scaledMPPICFoam'], cwd=case, log='log.scaledMPPICFoam')
-        else:
-            fc.run(['decomposePar'], cwd=case, log='log.decomposePar')
-            fc.run(['mpirun', '-np', str(ranks), 'scaledMPPICFoam', '-parallel'],
-                   cwd=case, log='log.scaledMPPICFoam')
-            fc.run(['reconstructPar', '-latestTime'], cwd=case,
-                   log='log.reconstructPar')
+        fc.run_solver(case, ranks)
     t = fc.latest_time(cached)
     assert t == fc.latest_time(dual) and float(t) > 0
     log = open(tmp_path/'cached'/'log.scaledMPPICFoam').read()

@@ -17,17 +17,6 @@ import foamcase as fc
 CP = 'constant/cloudProperties'
 
 
-def run(case, ranks):
-    if ranks == 1:
-        fc.run(['scaledMPPICFoam'], cwd=case, log='log.scaledMPPICFoam')
-        return case
-    fc.run(['decomposePar'], cwd=case, log='log.decomposePar')
-    fc.run(['mpirun', '-np', str(ranks), 'scaledMPPICFoam', '-parallel'],
-           cwd=case, log='log.scaledMPPICFoam')
-    fc.run(['reconstructPar', '-latestTime'], cwd=case, log='log.reconstructPar')
-    return case
-
-
 def solids_volumes(case):
     """(solids volume of the gas's alpha, parcel volume, smallest alpha) at
     the latest time."""
@@ -49,7 +38,7 @@ def test_dual_deposition_holds_the_parcel_volume(tmp_path, ranks):
                            cloud={'solution/solidsFraction': method})
         fc.run(['postProcess', '-func', 'writeCellVolumes', '-time', '0'],
                cwd=case, log='log.writeCellVolumes')
-        cases[method] = run(case, ranks)
+        cases[method] = fc.run_solver(case, ranks)
     for method, case in cases.items():
         gas, parcels, amin = solids_volumes(case)
         print('%s, %d rank(s): solids volume %.12g m3 in alpha.air, %.12g m3 '
