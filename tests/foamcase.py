@@ -128,12 +128,13 @@ def set_drag(case, text):
 
 def stock_compatible(case):
     """Only what the stock MPPICFoam also has: Ergun/Wen-Yu drag, dual
-    averaging, the cell-sum solids fraction, no solidsFields, no function
-    objects."""
+    averaging, the cell-sum solids fraction, the explicit packing model, no
+    solidsFields, no function objects."""
     set_drag(case, ERGUN_WEN_YU)
     cp = 'constant/cloudProperties'
     foam_set(case, cp, 'solution/averagingMethod', 'dual')
     foam_set(case, cp, 'solution/solidsFraction', 'cell')
+    foam_set(case, cp, 'subModels/packingModel', 'explicit')
     foam_remove(case, cp, 'cloudFunctions/solidsFields')
     foam_remove(case, 'system/controlDict', 'functions')
 

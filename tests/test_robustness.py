@@ -111,12 +111,12 @@ BROKEN = {
         ['scaledMPPICFoam'], ['holds no parcels', 'positionsFile',
                               'injectionModels']),
     'alphaPacked-above-1': (
-        lambda c: fc.foam_set(c, CLOUD, 'subModels/explicitCoeffs/'
+        lambda c: fc.foam_set(c, CLOUD, 'subModels/stressGradientCoeffs/'
                               'particleStressModel/alphaPacked', 1.2),
         ['scaledMPPICFoam'], ['alphaPacked 1.2', '(0, 1)',
                               'particleStressModel']),
     'alphaPacked-below-bed-packedBed': (
-        lambda c: fc.foam_set(c, CLOUD, 'subModels/explicitCoeffs/'
+        lambda c: fc.foam_set(c, CLOUD, 'subModels/stressGradientCoeffs/'
                               'particleStressModel/alphaPacked', 0.5),
         ['packedBed'], ['alphaS 0.55', 'alphaPacked 0.5', 'over-packed']),
     'density-zero': (
@@ -130,7 +130,13 @@ BROKEN = {
         ['scaledMPPICFoam'], ['particleForces']),
     'unknown-packingModel': (
         lambda c: fc.foam_set(c, CLOUD, 'subModels/packingModel', 'rigid'),
-        ['scaledMPPICFoam'], ['rigid', 'explicit', 'implicit'], 'aborts'),
+        ['scaledMPPICFoam'], ['rigid', 'explicit', 'implicit',
+                              'stressGradient'], 'aborts'),
+    'alphaLinear-above-alphaPacked': (
+        lambda c: fc.foam_set(c, CLOUD, 'subModels/stressGradientCoeffs/'
+                              'alphaLinear', 0.65),
+        ['scaledMPPICFoam'], ['alphaLinear 0.65', 'alphaPacked 0.6',
+                              'stressGradientCoeffs']),
     'unknown-averagingMethod': (
         lambda c: fc.foam_set(c, CLOUD, 'solution/averagingMethod', 'smooth'),
         ['scaledMPPICFoam'], ['smooth', 'dualCached', 'basic'], 'aborts'),
@@ -190,9 +196,12 @@ def test_guard_stops_a_bed_of_too_large_parcels(tmp_path):
     (DESIGN: phi_1 above about 0.4 blew up). The guard stops the run (the
     gas Courant number ran away in 0.032 s here with the tutorial's dual
     solids fraction, in 0.016 s with the cell one; over-packing is the
-    other way it goes) with the time and the fill, and writes that time."""
+    other way it goes) with the time and the fill, and writes that time.
+    With OpenFOAM's explicit packing model: with the tutorials'
+    stressGradient this bed ran the 0.1 s without diverging."""
     case = fc.make_bed(str(tmp_path/'bed'), nx=28, ny=80, n_particle=8000,
-                       end_time=0.1, write_interval=0.05)
+                       end_time=0.1, write_interval=0.05,
+                       cloud={'subModels/packingModel': 'explicit'})
     rc, out = fc.run(['scaledMPPICFoam'], cwd=case, check=False, timeout=300)
     err = out[out.find('FOAM FATAL'):]
     print(err[:1200])
@@ -281,20 +290,21 @@ def kill_while_writing(cmd, case, flag, log, delay, timeout=120):
         seen = None
         while p.poll() is None and time.time() - t0 < timeout:
             # (a flag older than this run is the killed run's, moved aside
-            # when this run starts)
-            if time.time() - t0 > delay and os.path.exists(flag) \
-                    and os.stat(flag).st_mtime >= t0 - 0.01:
-                try:
-                    seen = open(flag).read().strip()
-                except OSError:
-                    seen = None
-                if seen:
-                    for q in [p.pid] + descendants(p.pid):
-                        try:
-                            os.kill(q, signal.SIGKILL)
-                        except ProcessLookupError:
-                            pass
-                    break
+            # when this run starts; the flag may go between two looks when
+            # the write ends)
+            try:
+                fresh = time.time() - t0 > delay \
+                    and os.stat(flag).st_mtime >= t0 - 0.01
+                seen = open(flag).read().strip() if fresh else None
+            except OSError:
+                seen = None
+            if seen:
+                for q in [p.pid] + descendants(p.pid):
+                    try:
+                        os.kill(q, signal.SIGKILL)
+                    except ProcessLookupError:
+                        pass
+                break
             time.sleep(0.0002)
         p.wait()
     return seen

@@ -86,12 +86,14 @@ def read_corrections(path):
     return rows
 
 
-def test_explicit_correction_is_one_over_k_per_parcel(tmp_path):
-    """Before limiting, each parcel's packing correction under similarity is
-    1/k of that under none, k from its own n_p; power with m = 1 is
-    similarity."""
+@pytest.mark.parametrize('packing', ['explicit', 'stressGradient'])
+def test_packing_correction_is_one_over_k_per_parcel(tmp_path, packing):
+    """Each parcel's packing correction (explicit: before limiting) under
+    similarity is 1/k of that under none, k from its own n_p; power with
+    m = 1 is similarity."""
     case = fc.make_bed(str(tmp_path/'bed'), end_time=0.02,
-                       cloud={'subModels/scalingModel': 'none'})
+                       cloud={'subModels/scalingModel': 'none',
+                              'subModels/packingModel': packing})
     t = run_solver(case)
     # parcels of three n_p in one cloud
     set_cloud_nparticle(os.path.join(case, t, 'lagrangian', 'kinematicCloud',
@@ -190,6 +192,7 @@ def test_packed_column_settles_denser_under_similarity(tmp_path):
             end_time=1.0, delta_t=2.5e-4, write_interval=1.0,
             settings={'width': width, 'inletVelocity': 0},
             cloud={'subModels/scalingModel': model,
+                   'subModels/packingModel': 'explicit',
                    'subModels/explicitCoeffs/particleStressModel/pSolid': PSOLID})
         t = run_solver(case)
         prof, top = column_profile(case, t, width, depth, 30)
@@ -219,6 +222,42 @@ def test_packed_column_settles_denser_under_similarity(tmp_path):
     for m, p in ((m0, p0), (m1, p1)):
         assert m > 0.9*p
     assert abs(m1 - p1) < 0.15*p1
+
+
+def test_stress_gradient_column_rests_at_the_equilibrium(tmp_path):
+    """The stressGradient packing model puts -grad(tau)/(k^m rho_p alpha)
+    on every parcel, so a column at rest must sit at the static balance of
+    Eq. 26 with 1/k^m (Eq. 43) - not only beyond it, as the explicit model
+    does. The same column as above, settled for 1 s: the bottom packing of
+    both models within 7% of its prediction (the predictions differ by
+    more than 0.1, so a model that drops or doubles the 1/k fails)."""
+    width, depth, n_p = 0.02, 0.002, 200
+    k = n_p**(1.0/3)
+    bed0, alpha0 = 0.15, 0.2
+    for model, k_m in (('none', 1.0), ('similarity', k)):
+        case = fc.make_bed(
+            str(tmp_path/model), nx=4, ny=80, height=0.4,
+            bed_height=bed0, alpha_s=alpha0, n_particle=n_p,
+            end_time=1.0, delta_t=2.5e-4, write_interval=1.0,
+            settings={'width': width, 'inletVelocity': 0},
+            cloud={'subModels/scalingModel': model,
+                   'subModels/packingModel': 'stressGradient',
+                   'subModels/stressGradientCoeffs/particleStressModel/pSolid':
+                   PSOLID})
+        t = run_solver(case)
+        prof, top = column_profile(case, t, width, depth, 30)
+        n5 = max(2, len(prof)//5)
+        measured = sum(e for _, e in prof[1:n5 + 1])/n5
+        pred = equilibrium_profile(alpha0*bed0, k_m)
+        zbed = pred[-1][0]
+        lo, hi = prof[1][0] - 0.5*top/30, prof[n5][0] + 0.5*top/30
+        sel = [e for z, e in pred if lo <= zbed - z <= hi]
+        predicted = sum(sel)/len(sel)
+        print('%-10s bottom eps_s measured %.3f predicted %.3f; bed height '
+              'measured %.3f m predicted %.3f m'
+              % (model, measured, predicted, top, zbed))
+        assert abs(measured - predicted) < 0.07*predicted
+        assert abs(top - zbed) < 0.1*zbed
 
 
 # ------------------------------------------------------------- bad input

@@ -1,14 +1,16 @@
 # -----------------------------------------------------------------------------
 # The tutorials run from their Allrun and produce their profiles and
-# pictures; a 2-rank METIS run agrees with the serial one. Shortened runs
-# (the quick variants' grids, 0.4 s and 0.1 s instead of 5 s); the bubbling
-# checks of the full quick runs are validation/bubblingCheck.
+# pictures; a 2-rank METIS run agrees with the serial one; bed 1 quick
+# bubbles (validation/bubblingCheck). Shortened runs on the quick variants'
+# grids: 0.4 s and 0.1 s instead of 10 s and 5 s, 3 s for the bubbling.
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
 import csv
+import json
 import math
 import os
 import shutil
+import sys
 
 import pytest
 
@@ -89,3 +91,38 @@ def test_parallel_agrees_with_serial(tmp_path):
     print('axial eps_s profile, 2 ranks against 1: largest difference %.4f,'
           ' rms %.4f' % (diff, rms))
     assert rms < 0.02 and diff < 0.15
+
+
+def test_bed1_quick_bubbles(tmp_path):
+    """Bed 1 quick at its default n_p, shortened to 3 s with eps_s snapshots
+    every 0.05 s, checked from 1 s by validation/bubblingCheck: a rising
+    region of eps_s < 0.2 holding 3 x 3 cells in at least a quarter of the
+    snapshot pairs; a clear peak of the inlet pressure (0.05 s windows) at
+    1-5 Hz (at least 10 times the spectrum's median, the band holding at
+    least half the power above 0.3 Hz); the bed expanded above its static
+    height and well below the top; every parcel still in the domain; and
+    the gas carrying the bed (the mean inlet pressure within 15% of the
+    bed's weight per area)."""
+    case = str(tmp_path/'bed1')
+    shutil.copytree(os.path.join(fc.TUTORIALS, 'bubblingBed1'), case)
+    fc.foam_set(case, 'system/caseSettings', 'quick/writeInterval', 0.05)
+    fc.run(['./Allrun', '-quick', '-endTime', '3', '-noPlots'], cwd=case,
+           log='log.Allrun', timeout=1200)
+    report = os.path.join(case, 'bubbling.json')
+    rc, out = fc.run([sys.executable,
+                      os.path.join(fc.ROOT, 'validation', 'bubblingCheck'),
+                      '-case', case, '-from', '1', '-json', report],
+                     cwd=case, check=False)
+    print(out)
+    res = json.load(open(report))
+    assert res['snapshots'] >= 40
+    assert res['pairs_with_rising_bubble'] >= 0.25*(res['snapshots'] - 1)
+    assert res['peak_to_median_power'] >= 10
+    assert res['band_power_share'] >= 0.5
+    assert res['static_bed_m'] < res['mean_bed_height_m'] < 0.9
+    assert rc == 0 and res['bubbling']
+    n0 = len(fc.read_cloud_field(os.path.join(
+        case, 'constant', 'kinematicCloudPositions')))
+    n, _ = fc.cloud_mass(os.path.join(case, fc.latest_time(case)))
+    assert n == n0
+    assert abs(res['mean_inlet_pressure_Pa']/res['bed_weight_Pa'] - 1) < 0.15

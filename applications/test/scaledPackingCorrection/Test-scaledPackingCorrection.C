@@ -17,9 +17,10 @@ Application
     Test-scaledPackingCorrection
 
 Description
-    Unit check of the explicit packing model: reads a case's cloud at a time,
+    Unit check of the scaled packing models: reads a case's cloud at a time,
     builds the averages as the cloud does before packing, and writes each
-    parcel's correction before limiting (stressCorrection) to
+    parcel's correction (explicit: before limiting, stressCorrection;
+    stressGradient: its velocityCorrection, which has no limiter) to
     postProcessing/packingCorrection/<time>/<scalingModel>.dat as
         origProcId origId nParticle dUx dUy dUz
     so that runs with different scaling models can be compared parcel by
@@ -36,6 +37,7 @@ Usage
 #include "pimpleControl.H"
 #include "basicScaledMPPICCloud.H"
 #include "ScaledExplicit.H"
+#include "StressGradient.H"
 #include "OFstream.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -60,11 +62,21 @@ int main(int argc, char *argv[])
         #include "createFields.H"
         auto& cloud = kinematicCloud;
 
-        const auto& packing =
-            refCast<const PackingModels::ScaledExplicit<basicScaledMPPICCloud>>
-            (
-                cloud.packingModel()
-            );
+        const auto* explicitModel =
+            dynamic_cast
+            <
+                const PackingModels::ScaledExplicit<basicScaledMPPICCloud>*
+            >(&cloud.packingModel());
+        if (!explicitModel && !isA
+            <
+                PackingModels::StressGradient<basicScaledMPPICCloud>
+            >(cloud.packingModel()))
+        {
+            FatalErrorInFunction
+                << "packingModel " << cloud.packingModel().type()
+                << ": this check knows explicit and stressGradient"
+                << exit(FatalError);
+        }
 
         // The averages and the stress field, as the cloud makes them
         basicScaledMPPICCloud::parcelType::trackingData td(cloud);
@@ -83,7 +95,14 @@ int main(int argc, char *argv[])
         label nCorrected = 0;
         for (auto& p : cloud)
         {
-            const vector dU = packing.stressCorrection(p, runTime.deltaTValue());
+            const vector dU =
+                explicitModel
+              ? explicitModel->stressCorrection(p, runTime.deltaTValue())
+              : cloud.packingModel().velocityCorrection
+                (
+                    p,
+                    runTime.deltaTValue()
+                );
             if (mag(dU) > 0)
             {
                 ++nCorrected;

@@ -16,7 +16,8 @@ License
 Description
     Run-time selection tables and models of basicScaledMPPICCloud: the
     scaling models, and its MPPIC sub-models (packing with our scaled
-    explicit and implicit models, OpenFOAM's damping and isotropy models).
+    explicit, implicit and stressGradient models, OpenFOAM's damping and
+    isotropy models).
     Forces, injection, patch interaction and the other kinematic sub-models
     are those of OpenFOAM's kinematic cloud, in its library.
 
@@ -33,6 +34,7 @@ Description
 #include "NoPacking.H"
 #include "ScaledExplicit.H"
 #include "ScaledImplicit.H"
+#include "StressGradient.H"
 
 #include "EMMSBubblingDragForce.H"
 #include "SolidsFields.H"
@@ -59,6 +61,7 @@ makePackingModel(basicScaledMPPICCloud);
 makePackingModelType(NoPacking, basicScaledMPPICCloud);
 makePackingModelType(ScaledExplicit, basicScaledMPPICCloud);
 makePackingModelType(ScaledImplicit, basicScaledMPPICCloud);
+makePackingModelType(StressGradient, basicScaledMPPICCloud);
 
 // The base of ScaledImplicit, not selectable itself, needs its type name
 defineNamedTemplateTypeNameAndDebug

@@ -17,6 +17,7 @@ License
 
 #include "ScaledExplicit.H"
 #include "ScaledParticleStress.H"
+#include "cloudAverages.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -78,33 +79,14 @@ void Foam::PackingModels::ScaledExplicit<CloudType>::cacheFields
         return;
     }
 
-    const fvMesh& mesh = this->owner().mesh();
-    const word& cloudName = this->owner().name();
-
     // The cloud's averages, made by the parcels' tracking data
-    volumeAverage_ =
-        &mesh.lookupObject<AveragingMethod<scalar>>(cloudName + ":volumeAverage");
-    uAverage_ =
-        &mesh.lookupObject<AveragingMethod<vector>>(cloudName + ":uAverage");
-    const auto& rhoAverage =
-        mesh.lookupObject<AveragingMethod<scalar>>(cloudName + ":rhoAverage");
+    volumeAverage_ = &cloudAverage<scalar>(this->owner(), "volumeAverage");
+    uAverage_ = &cloudAverage<vector>(this->owner(), "uAverage");
+    const auto& rhoAverage = cloudAverage<scalar>(this->owner(), "rhoAverage");
     const auto& uSqrAverage =
-        mesh.lookupObject<AveragingMethod<scalar>>(cloudName + ":uSqrAverage");
+        cloudAverage<scalar>(this->owner(), "uSqrAverage");
 
-    stressAverage_.reset
-    (
-        AveragingMethod<scalar>::New
-        (
-            IOobject
-            (
-                cloudName + ":stressAverage",
-                this->owner().db().time().timeName(),
-                mesh
-            ),
-            this->owner().solution().dict(),
-            mesh
-        ).ptr()
-    );
+    stressAverage_ = newCloudAverage<scalar>(this->owner(), "stressAverage");
 
     stressAverage_() =
         this->particleStressModel_->tau
