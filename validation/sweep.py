@@ -1,0 +1,279 @@
+# -----------------------------------------------------------------------------
+# scaledMPPICFoam: the n_p sweep of validation/Allrun - the runs, what each
+# run measured, and the deviation of each method's profiles (Eq. 44).
+#
+# A run is one tutorial case (tutorials/bubblingBed<N>) with one n_p, one
+# scaling model and one grid, made and run by the tutorial's own Allrun
+# (-noPlots), in <runs>/<bed>-<variant>-<nx>x<ny>/<model>-np<n_p>. When it
+# ends, result.json holds what it measured; a run with result.json is never
+# repeated, a run folder without it (the sweep was stopped) is continued
+# from its last written time (the solver's startFrom latestTime; the
+# solver's writeInProgress flag moves a half-written time aside).
+#
+# Outcome: ok; failed (what the divergence guard named: over-packed, the
+# gas Courant number, non-finite fields, mass lost, with its time; or the bed
+# lost: its solids thrown above the bed, see LOST_SHARE); crashed (the
+# solver ended otherwise, with the last written time).
+# Needs numpy (Debian's python3). License: GPL-3.0-or-later (see LICENSE)
+# -----------------------------------------------------------------------------
+import json
+import os
+import re
+import shutil
+import subprocess
+import time
+
+import numpy as np
+
+import bedstats
+import deviation as dv
+from foamio import read_internal, grid_indices, case_setting, time_dirs
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SOLVER = 'scaledMPPICFoam'
+CONTINUED = '// sweep: continued from the last written time'
+# A run that did not stop but whose bed is gone: more than LOST_SHARE of its
+# time-averaged solids above LOST_HEIGHT static bed heights (measured on bed
+# 1 quick, 1-3 s: healthy beds 0, the classic method sprayed by its stress
+# noise at n_p 2000 0.118)
+LOST_SHARE, LOST_HEIGHT = 0.05, 1.2
+
+
+class Run:
+    """One case of the sweep."""
+
+    def __init__(self, runs, bed, variant, nx, ny, model, n_p, end_time,
+                 stats_from, sample, delta_t, ranks=1, profiles=True):
+        self.bed, self.variant, self.nx, self.ny = bed, variant, nx, ny
+        self.model, self.n_p, self.ranks = model, n_p, ranks
+        self.end_time, self.stats_from = end_time, stats_from
+        self.sample, self.delta_t = sample, delta_t
+        self.want_profiles = profiles    # false: a stability run
+        self.grid = '%dx%d' % (nx, ny)
+        self.case = os.path.join(runs, 'bed%s-%s-%s' % (bed, variant, self.grid),
+                                 '%s-np%d' % (model, n_p))
+        self.result_file = os.path.join(self.case, 'result.json')
+
+    def label(self):
+        return 'bed %s %s %s %s n_p %d' % (self.bed, self.variant, self.grid,
+                                          self.model, self.n_p)
+
+    def done(self):
+        return os.path.exists(self.result_file)
+
+    def result(self):
+        with open(self.result_file) as f:
+            return json.load(f)
+
+    # ------------------------------------------------------------ running
+    def _make(self):
+        tutorial = os.path.join(ROOT, 'tutorials', 'bubblingBed%s' % self.bed)
+        shutil.copytree(tutorial, self.case)
+        settings = os.path.join(self.case, 'system', 'caseSettings')
+        for key, value in (('nx', self.nx), ('ny', self.ny),
+                           ('deltaT', self.delta_t),
+                           ('endTime', self.end_time),
+                           ('statsStart', self.stats_from),
+                           ('writeInterval', self.sample)):
+            subprocess.run(['foamDictionary', '-entry', '%s/%s' % (self.variant, key),
+                            '-set', str(value), settings], check=True,
+                           stdout=subprocess.DEVNULL)
+
+    def _shell(self, command, log):
+        """Run command in the case with bash, appending to log; returns the
+        exit code and the CPU seconds of its processes (bash's times)."""
+        cpu_file = os.path.join(self.case, '.cpu')
+        script = '%s >> %s 2>&1; rc=$?; times > .cpu; exit $rc' % (command, log)
+        rc = subprocess.run(['bash', '-c', script], cwd=self.case).returncode
+        cpu = 0.0
+        try:
+            # the second line: the children's user and system time, XmY.Zs
+            line = open(cpu_file).read().splitlines()[1]
+            for m, s in re.findall(r'(\d+)m([\d.]+)s', line):
+                cpu += 60*float(m) + float(s)
+        except (OSError, IndexError):
+            pass
+        return rc, cpu
+
+    def execute(self):
+        """Make (or continue) and run the case, then measure it."""
+        started = time.time()
+        resumed = os.path.isdir(self.case)
+        written = time_dirs(self.case) if resumed else []
+        processor0 = os.path.join(self.case, 'processor0')
+        if resumed and os.path.isdir(processor0):
+            written += time_dirs(processor0)
+        if resumed and not any(float(t) > 0 for t in written):
+            shutil.rmtree(self.case)       # stopped before its first write
+            resumed = False
+        if not resumed:
+            self._make()
+            args = ['./Allrun', '-' + self.variant, '-np', str(self.n_p),
+                    '-model', self.model, '-ranks', str(self.ranks),
+                    '-noPlots']
+            rc, cpu = self._shell(' '.join(args), 'log.Allrun')
+        else:
+            if self.ranks > 1:
+                cmd = 'mpirun -np %d %s -parallel' % (self.ranks, SOLVER)
+            else:
+                cmd = SOLVER
+            with open(os.path.join(self.case, 'log.' + SOLVER), 'a') as f:
+                f.write('\n' + CONTINUED + '\n')
+            rc, cpu = self._shell(cmd, 'log.' + SOLVER)
+            if self.ranks > 1:
+                self._shell('reconstructPar -newTimes', 'log.reconstructPar')
+        if not os.path.exists(os.path.join(self.case, 'log.' + SOLVER)):
+            # the case was never run (set-up failed): not a result
+            log = os.path.join(self.case, 'log.Allrun')
+            tail = open(log, errors='replace').read()[-1500:] \
+                if os.path.exists(log) else ''
+            raise RuntimeError('%s: the solver did not start (exit code %d); '
+                               'see %s:\n%s' % (self.label(), rc, log, tail))
+        res = self.measure(rc)
+        res['elapsed_s'] = time.time() - started
+        # CPU of the processes this call ran (a part cut off before has none)
+        res['cpu_s'] = cpu
+        res['resumed'] = resumed
+        with open(self.result_file, 'w') as f:
+            json.dump(res, f, indent=1)
+        return res
+
+    # ---------------------------------------------------------- measuring
+    def measure(self, rc):
+        log = ''
+        path = os.path.join(self.case, 'log.' + SOLVER)
+        if os.path.exists(path):
+            log = open(path, errors='replace').read()
+        times = [t for t in time_dirs(self.case) if float(t) > 0]
+        last = float(times[-1]) if times else 0.0
+        res = dict(bed=self.bed, variant=self.variant, grid=self.grid,
+                   model=self.model, n_p=self.n_p, ranks=self.ranks,
+                   end_time=self.end_time, stats_from=self.stats_from,
+                   delta_t=self.delta_t, last_time=last)
+        m = re.search(r'The run diverged at time (\S+): ([^\n]*)', log)
+        if m:
+            res.update(outcome='failed', fail_time=float(m.group(1)),
+                       reason=m.group(2).strip().rstrip('.'))
+        elif rc == 0 and re.search(r'^End\s*$', log, re.M) \
+                and abs(last - self.end_time) < 1e-9:
+            res.update(outcome='ok', fail_time=None, reason='')
+        else:
+            res.update(outcome='crashed', fail_time=last,
+                       reason='exit code %d' % rc)
+        parcels = re.findall(r'^Progress: .*? parcels (\d+)', log, re.M)
+        res['parcels'] = int(parcels[0]) if parcels else 0
+        # the solver's wall time: the last progress figure of each part
+        res['wall_s'] = float(sum(
+            float(w[-1]) for w in (re.findall(r'^Progress: .*? wall (\d+) s',
+                                              part, re.M)
+                                   for part in log.split(CONTINUED)) if w))
+        simulated = (res['fail_time'] if res['outcome'] != 'ok'
+                     else self.end_time) or 0.0
+        res['wall_per_simulated_s'] = (res['wall_s']/simulated
+                                       if simulated > 0 else None)
+        res['steps'] = len(re.findall(r'^Time = ', log, re.M))
+        if res['outcome'] == 'ok':
+            lost = solids_above(self.case, self.stats_from, self.end_time,
+                                LOST_HEIGHT)
+            res['solids_above'] = lost
+            if lost > LOST_SHARE:
+                res.update(outcome='failed', fail_time=self.end_time,
+                           reason='bed lost: %.0f%% of the solids above %g '
+                           'static bed heights' % (100*lost, LOST_HEIGHT))
+        if res['outcome'] == 'ok' and self.want_profiles:
+            try:
+                res.update(self.profiles())
+            except ValueError as e:      # too few snapshots to average
+                res['profile_error'] = str(e)
+        return res
+
+    def profiles(self):
+        """Axial eps_s and lateral eps_s, v_p at the profile height over the
+        statistics window, each with its noise (halves of the window)."""
+        prof = bedstats.AxialProfiles(self.case)
+        mean, noise, n = prof.window(self.stats_from, self.end_time)
+        out = dict(z=prof.z.tolist(), axial=mean.tolist(),
+                   axial_noise=noise.tolist(), snapshots=n)
+        out.update(lateral_profiles(self.case, self.stats_from, self.end_time))
+        return out
+
+
+def solids_above(case, t0, t1, heights):
+    """The share of the solids, time-averaged over the snapshots in [t0, t1],
+    above the given multiple of the static bed height (packedBedDict)."""
+    prof = bedstats.AxialProfiles(case)
+    tt = [t for t in time_dirs(case, t0, t1) if float(t) > 0]
+    if not tt:
+        return 0.0
+    m = np.mean([prof.snapshot(t) for t in tt], axis=0)
+    text = open(os.path.join(case, 'system', 'packedBedDict')).read()
+    static = float(re.search(r'^\s*bedHeight\s+([-+0-9.eE]+)', text,
+                             re.M).group(1))
+    return float(m[prof.z > heights*static].sum()/max(m.sum(), 1e-300))
+
+
+def lateral_profiles(case, t0, t1):
+    """eps_s and the solids' volume-weighted axial velocity v_p across the
+    width at profileHeight, from the snapshots in [t0, t1]; noise from the
+    halves of the window."""
+    C = read_internal(os.path.join(case, '0', 'C'))
+    nx, ny = int(case_setting(case, 'nx')), int(case_setting(case, 'ny'))
+    width, height = case_setting(case, 'width'), case_setting(case, 'height')
+    ix, iy = grid_indices(C, 0, 0, width, height, nx, ny)
+    ix, iy = np.array(ix), np.array(iy)
+    row = int(min(ny - 1, case_setting(case, 'profileHeight')/height*ny))
+    cells = np.nonzero(iy == row)[0]
+    order = cells[np.argsort(ix[cells])]
+    eps, flux = [], []
+    for t in [t for t in time_dirs(case, t0, t1) if float(t) > 0]:
+        a = np.array(read_internal(os.path.join(case, t, 'alpha.air'), len(C)))
+        s = np.array(read_internal(os.path.join(case, t, 'kinematicCloud:alphas'),
+                                   len(C)))
+        su = np.array(read_internal(os.path.join(case, t,
+                                                 'kinematicCloud:alphasU'), len(C)))
+        eps.append(1 - a[order])
+        flux.append((s[order], su[order, 1]))
+    eps = np.array(eps)
+    s = np.array([f[0] for f in flux])
+    su = np.array([f[1] for f in flux])
+    h = len(eps)//2
+
+    def vp(sl):
+        return su[sl].sum(axis=0)/np.maximum(s[sl].sum(axis=0), 1e-12)
+    x = (np.arange(nx) + 0.5)*width/nx
+    return dict(x=x.tolist(), lateral_eps=eps.mean(axis=0).tolist(),
+                lateral_eps_noise=bedstats.noise(eps[:h], eps[h:2*h]).tolist(),
+                lateral_vp=vp(slice(None)).tolist(),
+                lateral_vp_noise=(np.abs(vp(slice(0, h)) - vp(slice(h, 2*h)))
+                                  / 2).tolist())
+
+
+# ------------------------------------------------------------- deviations
+def method_deviation(results):
+    """Eq. 44 over the ok runs of one method and grid, sorted by n_p (the
+    smallest the reference): sigma and its noise floor for the axial eps_s
+    (over the bed), the lateral eps_s and v_p (across the width), their
+    means, and each run's deviation from the reference (Eq. 44 of the pair,
+    averaged the same way)."""
+    ok = sorted((r for r in results if r['outcome'] == 'ok' and 'axial' in r),
+                key=lambda r: r['n_p'])
+    if len(ok) < 2:
+        return None
+    out = dict(n_p=[r['n_p'] for r in ok], reference_n_p=ok[0]['n_p'],
+               z=ok[0]['z'], x=ok[0]['x'])
+    for key, mask_of in (('axial', dv.bed_mask), ('lateral_eps', None),
+                         ('lateral_vp', None)):
+        x = [r[key] for r in ok]
+        s = [r[key + '_noise'] for r in ok]
+        mask = mask_of(x) if mask_of else None
+        sig, floor = dv.sigma(x), dv.noise_floor(s)
+        out[key] = dict(sigma=sig.tolist(), floor=floor.tolist(),
+                        mean=dv.mean_over(sig, mask),
+                        floor_mean=dv.mean_over(floor, mask),
+                        per_run={r['n_p']: dv.mean_over(
+                            dv.sigma([x[0], xi]), mask)
+                            for r, xi in zip(ok[1:], x[1:])},
+                        per_run_floor={r['n_p']: dv.mean_over(
+                            dv.noise_floor([s[0], si]), mask)
+                            for r, si in zip(ok[1:], s[1:])})
+    return out

@@ -1,0 +1,313 @@
+# -----------------------------------------------------------------------------
+# scaledMPPICFoam validation: the report of an n_p sweep (validation/Allrun)
+# from the runs' result.json - CSV tables, the charts (profiles for all n_p,
+# deviation profiles of both methods, speed against accuracy, stability map)
+# and report.md with the tables and a reading written from the numbers.
+# Needs numpy and matplotlib (Debian's python3).
+# License: GPL-3.0-or-later (see LICENSE)
+# -----------------------------------------------------------------------------
+import csv
+import datetime
+import os
+
+import sweep
+
+COLOURS = {'none': 'tab:red', 'similarity': 'tab:blue', 'power': 'tab:green'}
+NAMES = {'none': 'classic (none)', 'similarity': 'scaled (similarity)',
+         'power': 'power'}
+
+
+def groups(results):
+    """{(bed, variant, grid): [results]}, the sweep's grid first per bed."""
+    out = {}
+    for r in results:
+        out.setdefault((r['bed'], r['variant'], r['grid']), []).append(r)
+    return out
+
+
+def cells(grid):
+    nx, ny = map(int, grid.split('x'))
+    return nx*ny
+
+
+def write(results, out, settings):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    os.makedirs(out, exist_ok=True)
+    models = settings['models']
+    g = groups(results)
+    # the sweep grid of a bed: its coarsest (the stability grid is finer)
+    sweep_grid = {}
+    for bed, variant, grid in g:
+        if (bed, variant) not in sweep_grid or \
+                cells(grid) < cells(sweep_grid[(bed, variant)]):
+            sweep_grid[(bed, variant)] = grid
+
+    with open(os.path.join(out, 'runs.csv'), 'w', newline='') as f:
+        w = csv.writer(f)
+        w.writerow(['bed', 'variant', 'grid', 'model', 'n_p', 'parcels',
+                    'outcome', 'fail_time_s', 'reason', 'simulated_s',
+                    'steps', 'solver_wall_s', 'wall_per_simulated_s', 'cpu_s',
+                    'resumed'])
+        for r in sorted(results, key=lambda r: (r['bed'], cells(r['grid']),
+                                                r['model'], r['n_p'])):
+            w.writerow([r['bed'], r['variant'], r['grid'], r['model'], r['n_p'],
+                        r['parcels'], r['outcome'], r['fail_time'], r['reason'],
+                        r['end_time'], r['steps'], round(r['wall_s'], 1),
+                        r['wall_per_simulated_s'] and
+                        round(r['wall_per_simulated_s'], 2),
+                        round(r['cpu_s'], 1), r['resumed']])
+
+    lines = ['# Validation: n_p sweeps of the bubbling beds', '',
+             'Made by `validation/Allrun` on %s, %s cores, %d run(s) side by '
+             'side, %d rank(s) each; %s variant. Every figure below is what '
+             'these runs measured.' % (datetime.date.today().isoformat(),
+                                       settings['cores'], settings['jobs'],
+                                       settings['ranks'], settings['variant']),
+             '']
+    for (bed, variant), grid in sorted(sweep_grid.items()):
+        runs = g[(bed, variant, grid)]
+        tag = 'bed%s-%s' % (bed, variant)
+        devs = {m: sweep.method_deviation([r for r in runs if r['model'] == m])
+                for m in models}
+        lines += section(bed, variant, grid, runs, devs, models, tag)
+        plot_profiles(plt, runs, models, os.path.join(out, tag + '-profiles.png'),
+                      bed, grid)
+        plot_deviation(plt, devs, os.path.join(out, tag + '-deviation.png'), bed)
+        plot_speed(plt, runs, devs, os.path.join(out, tag + '-speed-accuracy.png'),
+                   bed)
+        write_deviation_csv(devs, os.path.join(out, tag + '-deviation.csv'))
+    lines += stability(plt, results, models, out)
+    with open(os.path.join(out, 'report.md'), 'w') as f:
+        f.write('\n'.join(lines) + '\n')
+
+
+def section(bed, variant, grid, runs, devs, models, tag):
+    lines = ['## Bed %s, %s grid %s' % (bed, variant, grid), '',
+             '| method | n_p | parcels | outcome | wall s per simulated s | '
+             'deviation from the smallest n_p (axial, mean) | its noise floor |',
+             '|---|---|---|---|---|---|---|']
+    for m in models:
+        d = devs[m]
+        for r in sorted((r for r in runs if r['model'] == m),
+                        key=lambda r: r['n_p']):
+            dev = floor = '-'
+            if d and r['n_p'] in d['axial']['per_run']:
+                dev = '%.4f' % d['axial']['per_run'][r['n_p']]
+                floor = '%.4f' % d['axial']['per_run_floor'][r['n_p']]
+            elif d and r['n_p'] == d['reference_n_p']:
+                dev = floor = '(reference)'
+            outcome = r['outcome'] if r['outcome'] == 'ok' else \
+                '%s at %s s (%s)' % (r['outcome'], r['fail_time'], r['reason'])
+            cost = r['wall_per_simulated_s']
+            lines.append('| %s | %d | %d | %s | %s | %s | %s |'
+                         % (NAMES.get(m, m), r['n_p'], r['parcels'], outcome,
+                            '%.1f' % cost if cost else '-', dev, floor))
+    lines += ['', '| method | n_p (ok runs) | mean sigma(z), axial eps_s | '
+              'noise floor | mean sigma(x), lateral eps_s | noise floor | '
+              'mean sigma(x), lateral v_p (m/s) | noise floor |',
+              '|---|---|---|---|---|---|---|---|']
+    for m in models:
+        d = devs[m]
+        if not d:
+            lines.append('| %s | fewer than two ok runs | - | - | - | - | - | - |'
+                         % NAMES.get(m, m))
+            continue
+        lines.append('| %s | %s | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f |'
+                     % (NAMES.get(m, m), ', '.join(map(str, d['n_p'])),
+                        d['axial']['mean'], d['axial']['floor_mean'],
+                        d['lateral_eps']['mean'], d['lateral_eps']['floor_mean'],
+                        d['lateral_vp']['mean'], d['lateral_vp']['floor_mean']))
+    lines += ['', 'Charts: `%s-profiles.png` (profiles for all n_p, the methods '
+              'side by side), `%s-deviation.png` (sigma of both methods), '
+              '`%s-speed-accuracy.png`; tables `runs.csv`, `%s-deviation.csv`.'
+              % (tag, tag, tag, tag), '', '### Reading', '']
+    lines += reading(runs, devs, models)
+    return lines + ['']
+
+
+def reading(runs, devs, models):
+    out = []
+    have = [m for m in models if devs[m]]
+    for m in have:
+        d = devs[m]['axial']
+        verdict = 'above' if d['mean'] > d['floor_mean'] else 'not above'
+        out.append('- %s: mean axial sigma %.4f over n_p %s, %s its noise '
+                   'floor %.4f.' % (NAMES.get(m, m), d['mean'],
+                                    ', '.join(map(str, devs[m]['n_p'])),
+                                    verdict, d['floor_mean']))
+    if 'none' in have and 'similarity' in have:
+        a, b = devs['none']['axial']['mean'], devs['similarity']['axial']['mean']
+        if b < a:
+            out.append('- The scaled method deviates less: %.2f times the '
+                       "classic method's mean axial sigma." % (b/a))
+        else:
+            out.append('- The scaled method does not deviate less: %.2f times '
+                       "the classic method's mean axial sigma." % (b/a))
+    for m in models:
+        failed = sorted(r['n_p'] for r in runs
+                        if r['model'] == m and r['outcome'] != 'ok')
+        ok = sorted(r['n_p'] for r in runs
+                    if r['model'] == m and r['outcome'] == 'ok')
+        out.append('- %s: ok at n_p %s; failed at %s.'
+                   % (NAMES.get(m, m), ', '.join(map(str, ok)) or 'none',
+                      ', '.join(map(str, failed)) or 'none'))
+    return out
+
+
+def write_deviation_csv(devs, path):
+    with open(path, 'w', newline='') as f:
+        w = csv.writer(f)
+        w.writerow(['profile', 'model', 'position_m', 'sigma', 'noise_floor'])
+        for m, d in devs.items():
+            if not d:
+                continue
+            for key, pos in (('axial', d['z']), ('lateral_eps', d['x']),
+                             ('lateral_vp', d['x'])):
+                for p, s, n in zip(pos, d[key]['sigma'], d[key]['floor']):
+                    w.writerow([key, m, p, s, n])
+
+
+def plot_profiles(plt, runs, models, path, bed, grid):
+    fig, ax = plt.subplots(len(models), 3, figsize=(12, 3.6*len(models)),
+                           squeeze=False)
+    for i, m in enumerate(models):
+        ok = sorted((r for r in runs if r['model'] == m and 'axial' in r),
+                    key=lambda r: r['n_p'])
+        cmap = plt.get_cmap('viridis')
+        for j, r in enumerate(ok):
+            c = cmap(j/max(1, len(ok) - 1))
+            lab = 'n_p %d' % r['n_p']
+            ax[i, 0].plot(r['axial'], r['z'], color=c, label=lab)
+            ax[i, 1].plot(r['x'], r['lateral_eps'], 'o-', ms=3, color=c, label=lab)
+            ax[i, 2].plot(r['x'], r['lateral_vp'], 'o-', ms=3, color=c, label=lab)
+        ax[i, 0].set_ylabel('%s\nheight (m)' % NAMES.get(m, m))
+        ax[i, 0].set_xlabel('time-averaged $\\varepsilon_s$')
+        ax[i, 1].set_xlabel('x (m)')
+        ax[i, 1].set_ylabel('$\\varepsilon_s$ at the profile height')
+        ax[i, 2].set_xlabel('x (m)')
+        ax[i, 2].set_ylabel('$v_p$ (m/s) at the profile height')
+        ax[i, 2].axhline(0, color='k', lw=0.5)
+        if ok:
+            ax[i, 0].legend(fontsize=7)
+        for x in ax[i]:
+            x.grid(alpha=0.3)
+    fig.suptitle('Bed %s, grid %s: time-averaged profiles over the sweep'
+                 % (bed, grid))
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def plot_deviation(plt, devs, path, bed):
+    fig, ax = plt.subplots(1, 3, figsize=(12, 4))
+    for m, d in devs.items():
+        if not d:
+            continue
+        c = COLOURS.get(m, 'k')
+        ax[0].plot(d['axial']['sigma'], d['z'], color=c, label=NAMES.get(m, m))
+        ax[0].plot(d['axial']['floor'], d['z'], '--', color=c, lw=0.8,
+                   label='noise floor')
+        for k, key in ((1, 'lateral_eps'), (2, 'lateral_vp')):
+            ax[k].plot(d['x'], d[key]['sigma'], 'o-', ms=3, color=c,
+                       label=NAMES.get(m, m))
+            ax[k].plot(d['x'], d[key]['floor'], '--', color=c, lw=0.8)
+    ax[0].set_xlabel('$\\sigma(z)$ of $\\varepsilon_s$ (Eq. 44)')
+    ax[0].set_ylabel('height (m)')
+    ax[1].set_xlabel('x (m)')
+    ax[1].set_ylabel('$\\sigma(x)$ of $\\varepsilon_s$')
+    ax[2].set_xlabel('x (m)')
+    ax[2].set_ylabel('$\\sigma(x)$ of $v_p$ (m/s)')
+    ax[0].legend(fontsize=7)
+    for x in ax:
+        x.grid(alpha=0.3)
+    fig.suptitle('Bed %s: deviation over the n_p sweep (dashed: noise floor)'
+                 % bed)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def plot_speed(plt, runs, devs, path, bed):
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for m, d in devs.items():
+        if not d:
+            continue
+        cost = {r['n_p']: r['wall_per_simulated_s'] for r in runs
+                if r['model'] == m and r['outcome'] == 'ok'}
+        pts = sorted((cost[n], d['axial']['per_run'][n], n)
+                     for n in d['axial']['per_run'] if cost.get(n))
+        if not pts:
+            continue
+        c = COLOURS.get(m, 'k')
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], 'o-', color=c,
+                label=NAMES.get(m, m))
+        for x, y, n in pts:
+            ax.annotate('%d' % n, (x, y), textcoords='offset points',
+                        xytext=(4, 4), fontsize=7, color=c)
+        ax.axhline(d['axial']['floor_mean'], color=c, ls='--', lw=0.8)
+    ax.set_xscale('log')
+    ax.set_xlabel('wall s per simulated s')
+    ax.set_ylabel('mean deviation from the smallest n_p (axial $\\varepsilon_s$)')
+    ax.set_title('Bed %s: speed against accuracy (labels: n_p)' % bed)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def stability(plt, results, models, out):
+    """The map (grid, n_p, method) -> ok / failed at time, per bed."""
+    rows = sorted(results, key=lambda r: (r['bed'], cells(r['grid']),
+                                          r['model'], r['n_p']))
+    with open(os.path.join(out, 'stability.csv'), 'w', newline='') as f:
+        w = csv.writer(f)
+        w.writerow(['bed', 'grid', 'model', 'n_p', 'outcome', 'fail_time_s',
+                    'reason', 'simulated_s'])
+        for r in rows:
+            w.writerow([r['bed'], r['grid'], r['model'], r['n_p'], r['outcome'],
+                        r['fail_time'], r['reason'], r['end_time']])
+    beds = sorted(set(r['bed'] for r in results))
+    fig, axes = plt.subplots(1, len(beds), figsize=(6*len(beds), 3.5),
+                             squeeze=False)
+    lines = ['## Stability map', '',
+             '| bed | grid | method | ok at n_p | failed (n_p: outcome at s) |',
+             '|---|---|---|---|---|']
+    for ax, bed in zip(axes[0], beds):
+        grids = sorted(set(r['grid'] for r in results if r['bed'] == bed),
+                       key=cells)
+        labels = []
+        for gi, grid in enumerate(grids):
+            for mi, m in enumerate(models):
+                y = gi*len(models) + mi
+                labels.append('%s %s' % (grid, m))
+                sel = [r for r in results if r['bed'] == bed
+                       and r['grid'] == grid and r['model'] == m]
+                for r in sel:
+                    ok = r['outcome'] == 'ok'
+                    ax.plot(r['n_p'], y, 'o' if ok else 'x', ms=8,
+                            color='tab:green' if ok else 'tab:red')
+                    if not ok:
+                        ax.annotate('%s s' % r['fail_time'], (r['n_p'], y),
+                                    textcoords='offset points', xytext=(5, 5),
+                                    fontsize=7)
+                lines.append('| %s | %s | %s | %s | %s |' % (
+                    bed, grid, NAMES.get(m, m),
+                    ', '.join(str(r['n_p']) for r in sel if r['outcome'] == 'ok')
+                    or '-',
+                    ', '.join('%d: %s at %s' % (r['n_p'], r['reason'] or
+                                               r['outcome'], r['fail_time'])
+                              for r in sel if r['outcome'] != 'ok') or '-'))
+        ax.set_yticks(range(len(labels)))
+        ax.set_yticklabels(labels, fontsize=8)
+        ax.set_xscale('log')
+        ax.set_xlabel('n_p')
+        ax.set_ylim(-0.5, len(labels) - 0.5)
+        ax.set_title('Bed %s: o ok, x failed (at the time shown)' % bed)
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, 'stability.png'), dpi=100)
+    plt.close(fig)
+    return lines + ['', 'Chart: `stability.png`; table `stability.csv`.']
