@@ -70,9 +70,11 @@ def test_parallel_agrees_with_serial(tmp_path):
     profile within an rms of 0.02 in eps_s (and 0.15 at any height). The runs are not bitwise equal: the
     ranks sum the dual averages and the linear solvers in another order,
     and parcel noise grows any round-off difference. Measured with the
-    tutorial's dual solids fraction: rms 0.0045, largest 0.016; with the
-    cell one: rms 0.011 to 0.013, largest 0.044 to 0.079 (at the bed
-    surface, where eps_s falls steeply)."""
+    tutorial's settings (dual solids fraction, stressGradient, n_p 1000):
+    rms 0.0056, largest 0.022; with the explicit model at n_p 2000: rms
+    0.0045, largest 0.016; with the cell solids fraction: rms 0.011 to
+    0.013, largest 0.044 to 0.079 (at the bed surface, where eps_s falls
+    steeply)."""
     serial = allrun(tmp_path, 'bubblingBed1', '-endTime', '0.4', '-noPlots',
                     name='serial')
     par = allrun(tmp_path, 'bubblingBed1', '-endTime', '0.4', '-noPlots',
