@@ -42,8 +42,9 @@ Foam::PackingModels::StressGradient<CloudType>::StressGradient
     if (!(alphaLinear_ > 0 && alphaLinear_ < alphaPacked))
     {
         FatalIOErrorInFunction(this->coeffDict())
-            << setprecision(6) << "alphaLinear " << alphaLinear_ << ": the solids fraction above"
-            << " which the stress is continued linearly must lie in (0, "
+            << setprecision(6) << "alphaLinear " << alphaLinear_
+            << ": the solids fraction above which the stress is continued"
+            << " linearly must lie in (0, "
             << "alphaPacked " << alphaPacked << ")" << exit(FatalIOError);
     }
 
