@@ -104,14 +104,23 @@ def grid_indices(C, x0, y0, width, height, nx, ny):
     return ix, iy
 
 
+def dict_number(path, key):
+    """The number of a top-level entry 'key value;' of a dictionary file
+    (ValueError naming the key and file if there is none)."""
+    m = re.search(r'^\s*' + key + r'\s+([-+0-9.eE]+)\s*;', open(path).read(),
+                  re.M)
+    if not m:
+        raise ValueError('%s missing in %s' % (key, path))
+    return float(m.group(1))
+
+
 def case_setting(case, key):
     """A number of a case's system/caseSettings (exits naming a missing key)."""
-    text = open(os.path.join(case, 'system', 'caseSettings')).read()
-    m = re.search(r'^\s*' + key + r'\s+([-+0-9.eE]+)\s*;', text, re.M)
-    if not m:
+    try:
+        return dict_number(os.path.join(case, 'system', 'caseSettings'), key)
+    except ValueError:
         sys.exit('%s: %s missing in %s/system/caseSettings'
                  % (os.path.basename(sys.argv[0]), key, case))
-    return float(m.group(1))
 
 
 def time_dirs(case, t0=None, t1=None):

@@ -17,10 +17,15 @@ import pytest
 import foamcase as fc
 
 
-def allrun(tmp_path, bed, *args, name='case'):
+def allrun(tmp_path, bed, *args, name='case', settings=None, timeout=900):
+    """The tutorial copied, its system/caseSettings edited ({entry: value}),
+    and its Allrun run with args."""
     case = str(tmp_path/name)
     shutil.copytree(os.path.join(fc.TUTORIALS, bed), case)
-    fc.run(['./Allrun'] + list(args), cwd=case, log='log.Allrun', timeout=900)
+    for entry, value in (settings or {}).items():
+        fc.foam_set(case, 'system/caseSettings', entry, value)
+    fc.run(['./Allrun'] + list(args), cwd=case, log='log.Allrun',
+           timeout=timeout)
     return case
 
 
@@ -105,11 +110,9 @@ def test_bed1_quick_bubbles(tmp_path):
     height and well below the top; every parcel still in the domain; and
     the gas carrying the bed (the mean inlet pressure within 15% of the
     bed's weight per area)."""
-    case = str(tmp_path/'bed1')
-    shutil.copytree(os.path.join(fc.TUTORIALS, 'bubblingBed1'), case)
-    fc.foam_set(case, 'system/caseSettings', 'quick/writeInterval', 0.05)
-    fc.run(['./Allrun', '-quick', '-endTime', '3', '-noPlots'], cwd=case,
-           log='log.Allrun', timeout=1200)
+    case = allrun(tmp_path, 'bubblingBed1', '-quick', '-endTime', '3',
+                  '-noPlots', name='bed1',
+                  settings={'quick/writeInterval': 0.05}, timeout=1200)
     report = os.path.join(case, 'bubbling.json')
     rc, out = fc.run([sys.executable,
                       os.path.join(fc.ROOT, 'validation', 'bubblingCheck'),

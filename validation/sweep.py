@@ -27,7 +27,8 @@ import numpy as np
 
 import bedstats
 import deviation as dv
-from foamio import read_internal, grid_indices, case_setting, time_dirs
+from foamio import (read_internal, grid_indices, case_setting, time_dirs,
+                    dict_number)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SOLVER = 'scaledMPPICFoam'
@@ -206,9 +207,8 @@ def solids_above(case, t0, t1, heights):
     if not tt:
         return 0.0
     m = np.mean([prof.snapshot(t) for t in tt], axis=0)
-    text = open(os.path.join(case, 'system', 'packedBedDict')).read()
-    static = float(re.search(r'^\s*bedHeight\s+([-+0-9.eE]+)', text,
-                             re.M).group(1))
+    static = dict_number(os.path.join(case, 'system', 'packedBedDict'),
+                         'bedHeight')
     return float(m[prof.z > heights*static].sum()/max(m.sum(), 1e-300))
 
 
