@@ -40,9 +40,11 @@ class AxialProfiles:
         sums = np.bincount(self.rows, weights=1 - alpha, minlength=self.ny)
         return sums/self.nx
 
-    def window(self, t0, t1):
-        """(mean, noise, snapshots) over the snapshots in [t0, t1]."""
-        tt = [t for t in time_dirs(self.case, t0, t1) if float(t) > 0]
+    def window(self, t0, t1, times=None):
+        """(mean, noise, snapshots) over the snapshots in [t0, t1] (or over
+        the given time folders)."""
+        tt = times if times is not None else \
+            [t for t in time_dirs(self.case, t0, t1) if float(t) > 0]
         if len(tt) < 4:
             raise ValueError('%s: %d snapshots in [%g, %g] s; at least 4 are '
                              'needed' % (self.case, len(tt), t0, t1))

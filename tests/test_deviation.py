@@ -9,8 +9,9 @@ import sys
 
 import pytest
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(
-    os.path.abspath(__file__))), 'validation'))
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, 'validation'))
+sys.path.insert(0, os.path.join(ROOT, 'bin'))
 import deviation as dv  # noqa: E402
 
 # three n_p, the reference (smallest n_p) first, at three heights
@@ -63,3 +64,41 @@ def test_bad_input():
         dv.noise_floor([[0.1]])
     with pytest.raises(ValueError):
         dv.mean_over([0.1, 0.2], [False, False])
+
+
+def test_cost_ratio_at_equal_deviation():
+    import sweepReport
+
+    def run(model, n_p, profile, parcels, cost, outcome='ok'):
+        return dict(model=model, n_p=n_p, outcome=outcome, parcels=parcels,
+                    wall_per_simulated_s=cost, z=[0.1, 0.2], x=[0.1],
+                    axial=profile, axial_noise=[0.0, 0.0],
+                    lateral_eps=[0.5], lateral_eps_noise=[0.0],
+                    lateral_vp=[0.0], lateral_vp_noise=[0.0])
+    ref = [0.50, 0.40]
+    runs = [run('none', 100, ref, 8000, 400.0),
+            run('none', 200, [0.56, 0.40], 4000, 200.0),   # deviates 0.03
+            run('none', 400, ref, 2000, 100.0, 'failed'),
+            run('similarity', 100, ref, 8000, 410.0),
+            run('similarity', 200, [0.52, 0.40], 4000, 205.0),   # 0.01
+            run('similarity', 400, [0.54, 0.42], 2000, 102.0),   # 0.03
+            run('similarity', 800, [0.60, 0.40], 1000, 51.0)]    # 0.05
+    devs = {m: sweepReport.sweep.method_deviation(
+        [r for r in runs if r['model'] == m]) for m in ('none', 'similarity')}
+    eq = sweepReport.equal_deviation(runs, devs)
+    assert eq['classic_n_p'] == 200 and eq['reference_n_p'] == 100
+    assert eq['classic_deviation'] == pytest.approx(0.03)
+    # the largest n_p that deviates no more than 0.03: 400
+    assert eq['scaled_n_p'] == 400
+    assert eq['parcel_ratio'] == pytest.approx(2.0)
+    assert eq['time_ratio'] == pytest.approx(200.0/102.0)
+    text = '\n'.join(sweepReport.reading(runs, devs, ['none', 'similarity']))
+    assert '2.0 times fewer parcels' in text
+    # a scaled method that never deviates as little is said so
+    worse = [r if r['model'] == 'none' or r['n_p'] == 100 else
+             dict(r, axial=[0.60, 0.30]) for r in runs]
+    devs = {m: sweepReport.sweep.method_deviation(
+        [r for r in worse if r['model'] == m]) for m in ('none', 'similarity')}
+    assert sweepReport.equal_deviation(worse, devs)['scaled_n_p'] is None
+    assert 'deviates more than that at every n_p' in '\n'.join(
+        sweepReport.reading(worse, devs, ['none', 'similarity']))

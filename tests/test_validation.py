@@ -2,20 +2,26 @@
 # validation/Allrun end to end on a reduced sweep (bed 1 quick, two n_p, one
 # method, 0.4 s with averages over the last 0.2 s; the stability grid for
 # 0.1 s), into a temporary folder: every chart and table and the report;
-# then an interrupted sweep resumes without repeating completed runs.
+# then an interrupted sweep (a run killed hard, then a Ctrl-C) resumes
+# without repeating completed runs; a bad time budget.
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
 import csv
 import json
 import os
 import shutil
+import signal
+import subprocess
+import time
 
 import foamcase as fc
 
 ALLRUN = os.path.join(fc.ROOT, 'validation', 'Allrun')
+# the sweep grid at its own time step (5e-4 s): the stability map then has
+# the variant's (1e-3 s) on the sweep grid as well
 ARGS = ['-bed', '1', '-np', '2000', '4000', '-models', 'similarity',
         '-time', '0.4', '-statsFrom', '0.2', '-sample', '0.05',
-        '-stabilityTime', '0.1']
+        '-stabilityTime', '0.1', '-deltaT', 'similarity=5e-4']
 
 
 def test_reduced_sweep_and_resume(tmp_path):
@@ -29,9 +35,13 @@ def test_reduced_sweep_and_resume(tmp_path):
               'bed1-quick-deviation.csv', 'bed1-quick-speed-accuracy.png'):
         assert os.path.getsize(os.path.join(out, f)) > 100, f
     rows = list(csv.DictReader(open(os.path.join(out, 'runs.csv'))))
-    assert sorted((r['grid'], int(r['n_p'])) for r in rows) == [
-        ('28x200', 2000), ('28x200', 4000), ('56x400', 2000), ('56x400', 4000)]
-    sweep_rows = [r for r in rows if r['grid'] == '28x200']
+    assert sorted((r['grid'], float(r['deltaT_s']), int(r['n_p']),
+                   r['simulated_s']) for r in rows) == [
+        ('28x200', 5e-4, 2000, '0.4'), ('28x200', 5e-4, 4000, '0.4'),
+        ('28x200', 1e-3, 2000, '0.1'), ('28x200', 1e-3, 4000, '0.1'),
+        ('56x400', 5e-4, 2000, '0.1'), ('56x400', 5e-4, 4000, '0.1')]
+    sweep_rows = [r for r in rows if r['grid'] == '28x200'
+                  and r['simulated_s'] == '0.4']
     assert all(r['outcome'] == 'ok' for r in sweep_rows)
     assert [int(r['parcels']) for r in sweep_rows] == [10720, 5360]
     for r in rows:
@@ -39,34 +49,81 @@ def test_reduced_sweep_and_resume(tmp_path):
         assert float(r['solver_wall_s']) >= 0
     report = open(os.path.join(out, 'report.md')).read()
     for words in ('## Bed 1, quick grid 28x200', 'noise floor',
-                  '## Stability map', '### Reading', 'mean axial sigma'):
+                  '## Stability map', '### Reading', 'mean axial sigma',
+                  'Time step: scaled (similarity) 0.0005 s.',
+                  '| 1 | 28x200 | scaled (similarity) | 0.001 |',
+                  '| 1 | 28x200 | scaled (similarity) | 0.0005 |',
+                  '| 1 | 56x400 | scaled (similarity) | 0.0005 |'):
         assert words in report, words
     # the deviation in the report is Eq. 44 of the two runs' profiles
     d = os.path.join(runs, 'bed1-quick-28x200')
-    r1 = json.load(open(os.path.join(d, 'similarity-np2000', 'result.json')))
-    r2 = json.load(open(os.path.join(d, 'similarity-np4000', 'result.json')))
+    r1 = json.load(open(os.path.join(d, 'similarity-np2000-dt0.0005',
+                                     'result.json')))
+    r2 = json.load(open(os.path.join(d, 'similarity-np4000-dt0.0005',
+                                     'result.json')))
     inside = [i for i, (a, b) in enumerate(zip(r1['axial'], r2['axial']))
               if a > 0.02 or b > 0.02]
     mean = sum(abs(r2['axial'][i] - r1['axial'][i]) for i in inside)/len(inside)
     assert '| 4000 | 5360 | ok |' in report and ('%.4f' % mean) in report
 
-    # interrupted: one run lost its result and its last time (cut off after
-    # writing 0.35 s); the others are not repeated
-    cut = os.path.join(d, 'similarity-np4000')
+    # interrupted twice: one run lost its result and its times after 0.1 s
+    # (killed hard after writing 0.1 s); continued, it is stopped by a
+    # Ctrl-C at the sweep once it runs past 0.15 s, and ends at its next
+    # written time; the third call completes it. The others are not repeated.
+    cut = os.path.join(d, 'similarity-np4000-dt0.0005')
     os.remove(os.path.join(cut, 'result.json'))
-    shutil.rmtree(os.path.join(cut, '0.4'))
-    stamps = {p: os.path.getmtime(os.path.join(p, 'result.json'))
-              for p in (os.path.join(d, 'similarity-np2000'),)}
+    for t in fc.time_dirs(cut):
+        if float(t) > 0.1 + 1e-9:
+            shutil.rmtree(os.path.join(cut, t))
+    done = os.path.join(d, 'similarity-np2000-dt0.0005', 'result.json')
+    stamp = os.path.getmtime(done)
+    solver_log = os.path.join(cut, 'log.scaledMPPICFoam')
+    with open(str(tmp_path/'log.stopped'), 'w') as out_log:
+        sweep = subprocess.Popen([ALLRUN] + args, cwd=str(tmp_path),
+                                 stdout=out_log, stderr=subprocess.STDOUT)
+        try:
+            deadline = time.time() + 600
+            while time.time() < deadline and sweep.poll() is None:
+                text = open(solver_log).read()
+                part = text.split('// sweep: continued')
+                if len(part) > 1 and '\nTime = 0.16\n' in part[-1]:
+                    break
+                time.sleep(0.2)
+            assert sweep.poll() is None, 'the sweep ended before the stop'
+            sweep.send_signal(signal.SIGINT)
+            rc = sweep.wait(timeout=300)
+        finally:
+            if sweep.poll() is None:
+                sweep.kill()
+    log = open(str(tmp_path/'log.stopped')).read()
+    print(log[-2000:])
+    assert rc == 130 and 'stopped by signal 2' in log
+    assert '5 done before, 1 to run' in log and 'stopped bed 1' in log
+    assert not os.path.exists(os.path.join(cut, 'result.json'))
+    stopped_at = float(fc.time_dirs(cut)[-1])
+    assert 0.15 < stopped_at < 0.4
+    assert not os.path.exists(os.path.join(cut, 'writeInProgress'))
+
     _, log = fc.run([ALLRUN] + args, cwd=str(tmp_path), log='log.resume',
                     timeout=900)
     print(log[-2000:])
-    assert '3 done before, 1 to run' in log and '(continued)' in log
-    for p, t in stamps.items():
-        assert os.path.getmtime(os.path.join(p, 'result.json')) == t
-    solver_log = open(os.path.join(cut, 'log.scaledMPPICFoam')).read()
-    part = solver_log.split('// sweep: continued')[-1]
+    assert '5 done before, 1 to run' in log and '(continued)' in log
+    assert os.path.getmtime(done) == stamp
+    part = open(solver_log).read().split('// sweep: continued')[-1]
     first = part[part.index('\nTime = '):].split('\n')[1]
-    print('continued run starts at', first)
-    assert first.startswith('Time = 0.35')
+    print('stopped at', stopped_at, 'continued run starts at', first)
+    assert abs(float(first.split()[-1]) - (stopped_at + 5e-4)) < 1e-6
     res = json.load(open(os.path.join(cut, 'result.json')))
     assert res['outcome'] == 'ok' and res['resumed']
+    # the continued run wrote the times an uninterrupted one writes
+    assert [t for t in fc.time_dirs(cut) if float(t) >= 0.2 - 1e-9] == \
+        ['0.2', '0.25', '0.3', '0.35', '0.4'] and res['snapshots'] == 5
+
+
+def test_bad_budget_and_time_step(tmp_path):
+    rc, log = fc.run([ALLRUN, '-hours', '0'], cwd=str(tmp_path), check=False)
+    assert rc != 0 and '-hours needs a positive number of hours' in log
+    for bad in ('power=1e-3', 'none=-1', 'fast'):
+        rc, log = fc.run([ALLRUN, '-models', 'none', '-deltaT', bad],
+                         cwd=str(tmp_path), check=False)
+        assert rc != 0 and '-deltaT %s: give a time step' % bad in log, log

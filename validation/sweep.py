@@ -8,7 +8,11 @@
 # ends, result.json holds what it measured; a run with result.json is never
 # repeated, a run folder without it (the sweep was stopped) is continued
 # from its last written time (the solver's startFrom latestTime; the
-# solver's writeInProgress flag moves a half-written time aside).
+# solver's writeInProgress flag moves a half-written time aside). A run
+# asked to stop (request_stop: the sweep's time budget or Ctrl-C) is ended
+# right after its next regular write has completed, so that nothing is
+# lost and the continued run keeps the write times (and the snapshots) of
+# an uninterrupted one; it has no result.json and is continued next time.
 #
 # Outcome: ok; failed (what the divergence guard named: over-packed, the
 # gas Courant number, non-finite fields, mass lost, with its time; or the bed
@@ -20,7 +24,9 @@ import json
 import os
 import re
 import shutil
+import signal
 import subprocess
+import threading
 import time
 
 import numpy as np
@@ -33,6 +39,7 @@ from foamio import (read_internal, grid_indices, case_setting, time_dirs,
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SOLVER = 'scaledMPPICFoam'
 CONTINUED = '// sweep: continued from the last written time'
+WRITE_FLAG = 'writeInProgress'   # the solver's flag (solverControls)
 # A run that did not stop but whose bed is gone: more than LOST_SHARE of its
 # time-averaged solids above LOST_HEIGHT static bed heights (measured on bed
 # 1 quick, 1-3 s: healthy beds 0, the classic method sprayed by its stress
@@ -44,7 +51,8 @@ class Run:
     """One case of the sweep."""
 
     def __init__(self, runs, bed, variant, nx, ny, model, n_p, end_time,
-                 stats_from, sample, delta_t, ranks=1, profiles=True):
+                 stats_from, sample, delta_t, ranks=1, profiles=True,
+                 suffix=''):
         self.bed, self.variant, self.nx, self.ny = bed, variant, nx, ny
         self.model, self.n_p, self.ranks = model, n_p, ranks
         self.end_time, self.stats_from = end_time, stats_from
@@ -52,19 +60,27 @@ class Run:
         self.want_profiles = profiles    # false: a stability run
         self.grid = '%dx%d' % (nx, ny)
         self.case = os.path.join(runs, 'bed%s-%s-%s' % (bed, variant, self.grid),
-                                 '%s-np%d' % (model, n_p))
+                                 '%s-np%d%s' % (model, n_p, suffix))
         self.result_file = os.path.join(self.case, 'result.json')
+        self.stopping = threading.Event()
+        self.finished = threading.Event()
 
     def label(self):
-        return 'bed %s %s %s %s n_p %d' % (self.bed, self.variant, self.grid,
-                                          self.model, self.n_p)
+        return 'bed %s %s %s %s n_p %d deltaT %g' % (
+            self.bed, self.variant, self.grid, self.model, self.n_p,
+            self.delta_t)
 
     def done(self):
         return os.path.exists(self.result_file)
 
     def result(self):
+        """The run's result.json, with the role the sweep gives it now (a
+        completed sweep run may serve the stability map: its simulated time
+        is in the result)."""
         with open(self.result_file) as f:
-            return json.load(f)
+            res = json.load(f)
+        res['role'] = 'sweep' if self.want_profiles else 'stability'
+        return res
 
     # ------------------------------------------------------------ running
     def _make(self):
@@ -82,10 +98,13 @@ class Run:
 
     def _shell(self, command, log):
         """Run command in the case with bash, appending to log; returns the
-        exit code and the CPU seconds of its processes (bash's times)."""
+        exit code and the CPU seconds of its processes (bash's times). Its
+        own session: a Ctrl-C at the sweep reaches the sweep alone, which
+        stops the run cleanly (request_stop)."""
         cpu_file = os.path.join(self.case, '.cpu')
         script = '%s >> %s 2>&1; rc=$?; times > .cpu; exit $rc' % (command, log)
-        rc = subprocess.run(['bash', '-c', script], cwd=self.case).returncode
+        rc = subprocess.run(['bash', '-c', script], cwd=self.case,
+                            start_new_session=True).returncode
         cpu = 0.0
         try:
             # the second line: the children's user and system time, XmY.Zs
@@ -96,10 +115,61 @@ class Run:
             pass
         return rc, cpu
 
+    def _written(self):
+        """The latest written time of the case (of processor0 in parallel)
+        and whether a write is still in progress (the solver's flag)."""
+        dirs = [self.case] + [os.path.join(self.case, d)
+                              for d in os.listdir(self.case)
+                              if d.startswith('processor')]
+        times = [float(t) for d in dirs for t in time_dirs(d)]
+        busy = any(os.path.exists(os.path.join(d, WRITE_FLAG)) for d in dirs)
+        return max(times, default=0.0), busy
+
+    def request_stop(self):
+        """Ask the run to end at its next completed write (from any thread;
+        returns at once): a watcher thread waits for a time newer than the
+        latest one now, with no write in progress, then ends the solver
+        (SIGTERM); the run is continued from that time next time."""
+        if self.stopping.is_set():
+            return
+        self.stopping.set()
+
+        def watch():
+            before = None
+            while not self.finished.wait(1.0):
+                pids = solver_processes(self.case)
+                if not pids:
+                    continue            # not up yet (or ending anyway)
+                latest, busy = self._written()
+                if before is None:
+                    before = latest
+                elif latest > before and not busy:
+                    for pid in pids:
+                        try:
+                            os.kill(pid, signal.SIGTERM)
+                        except OSError:
+                            pass
+        threading.Thread(target=watch, daemon=True).start()
+
     def execute(self):
-        """Make (or continue) and run the case, then measure it."""
+        """Make (or continue) and run the case, then measure it. Returns the
+        result, or None when the run was stopped before its end time."""
+        try:
+            return self._execute()
+        finally:
+            self.finished.set()
+
+    def _execute(self):
         started = time.time()
+        if self.stopping.is_set():
+            return None
         resumed = os.path.isdir(self.case)
+        running = solver_processes(self.case) if resumed else []
+        if running:
+            raise RuntimeError('%s: a solver still runs in %s (pid %s): let '
+                               'it end or kill it, then continue the sweep'
+                               % (self.label(), self.case,
+                                  ', '.join(map(str, running))))
         written = time_dirs(self.case) if resumed else []
         processor0 = os.path.join(self.case, 'processor0')
         if resumed and os.path.isdir(processor0):
@@ -130,9 +200,17 @@ class Run:
                 if os.path.exists(log) else ''
             raise RuntimeError('%s: the solver did not start (exit code %d); '
                                'see %s:\n%s' % (self.label(), rc, log, tail))
+        # CPU of the parts stopped by the sweep before (a part killed
+        # otherwise has none)
+        cpu_before = os.path.join(self.case, '.cpuBefore')
+        if os.path.exists(cpu_before):
+            cpu += float(open(cpu_before).read())
         res = self.measure(rc)
+        if res['outcome'] == 'crashed' and self.stopping.is_set():
+            with open(cpu_before, 'w') as f:   # stopped: continued next time
+                f.write('%.1f\n' % cpu)
+            return None
         res['elapsed_s'] = time.time() - started
-        # CPU of the processes this call ran (a part cut off before has none)
         res['cpu_s'] = cpu
         res['resumed'] = resumed
         with open(self.result_file, 'w') as f:
@@ -150,7 +228,8 @@ class Run:
         res = dict(bed=self.bed, variant=self.variant, grid=self.grid,
                    model=self.model, n_p=self.n_p, ranks=self.ranks,
                    end_time=self.end_time, stats_from=self.stats_from,
-                   delta_t=self.delta_t, last_time=last)
+                   delta_t=self.delta_t, last_time=last,
+                   role='sweep' if self.want_profiles else 'stability')
         m = re.search(r'The run diverged at time (\S+): ([^\n]*)', log)
         if m:
             res.update(outcome='failed', fail_time=float(m.group(1)),
@@ -174,8 +253,7 @@ class Run:
                                        if simulated > 0 else None)
         res['steps'] = len(re.findall(r'^Time = ', log, re.M))
         if res['outcome'] == 'ok':
-            lost = solids_above(self.case, self.stats_from, self.end_time,
-                                LOST_HEIGHT)
+            lost = solids_above(self.case, self.snapshots(), LOST_HEIGHT)
             res['solids_above'] = lost
             if lost > LOST_SHARE:
                 res.update(outcome='failed', fail_time=self.end_time,
@@ -188,22 +266,43 @@ class Run:
                 res['profile_error'] = str(e)
         return res
 
+    def snapshots(self):
+        """The written times in the statistics window."""
+        return [t for t in time_dirs(self.case, self.stats_from, self.end_time)
+                if float(t) > 0]
+
     def profiles(self):
         """Axial eps_s and lateral eps_s, v_p at the profile height over the
         statistics window, each with its noise (halves of the window)."""
         prof = bedstats.AxialProfiles(self.case)
-        mean, noise, n = prof.window(self.stats_from, self.end_time)
+        tt = self.snapshots()
+        mean, noise, n = prof.window(self.stats_from, self.end_time, tt)
         out = dict(z=prof.z.tolist(), axial=mean.tolist(),
                    axial_noise=noise.tolist(), snapshots=n)
-        out.update(lateral_profiles(self.case, self.stats_from, self.end_time))
+        out.update(lateral_profiles(self.case, tt))
         return out
 
 
-def solids_above(case, t0, t1, heights):
-    """The share of the solids, time-averaged over the snapshots in [t0, t1],
-    above the given multiple of the static bed height (packedBedDict)."""
+def solver_processes(case):
+    """Pids of the solver processes (any rank) working in case."""
+    real, out = os.path.realpath(case), []
+    for pid in os.listdir('/proc'):
+        if not pid.isdigit():
+            continue
+        try:
+            if os.readlink('/proc/%s/cwd' % pid) == real and \
+                    open('/proc/%s/comm' % pid).read().strip() == SOLVER[:15]:
+                out.append(int(pid))
+        except OSError:
+            continue
+    return out
+
+
+def solids_above(case, tt, heights):
+    """The share of the solids, time-averaged over the snapshots tt (time
+    folders), above the given multiple of the static bed height
+    (packedBedDict)."""
     prof = bedstats.AxialProfiles(case)
-    tt = [t for t in time_dirs(case, t0, t1) if float(t) > 0]
     if not tt:
         return 0.0
     m = np.mean([prof.snapshot(t) for t in tt], axis=0)
@@ -212,10 +311,10 @@ def solids_above(case, t0, t1, heights):
     return float(m[prof.z > heights*static].sum()/max(m.sum(), 1e-300))
 
 
-def lateral_profiles(case, t0, t1):
+def lateral_profiles(case, tt):
     """eps_s and the solids' volume-weighted axial velocity v_p across the
-    width at profileHeight, from the snapshots in [t0, t1]; noise from the
-    halves of the window."""
+    width at profileHeight, from the snapshots tt (time folders); noise from
+    the halves of the window."""
     C = read_internal(os.path.join(case, '0', 'C'))
     nx, ny = int(case_setting(case, 'nx')), int(case_setting(case, 'ny'))
     width, height = case_setting(case, 'width'), case_setting(case, 'height')
@@ -225,7 +324,7 @@ def lateral_profiles(case, t0, t1):
     cells = np.nonzero(iy == row)[0]
     order = cells[np.argsort(ix[cells])]
     eps, flux = [], []
-    for t in [t for t in time_dirs(case, t0, t1) if float(t) > 0]:
+    for t in tt:
         a = np.array(read_internal(os.path.join(case, t, 'alpha.air'), len(C)))
         s = np.array(read_internal(os.path.join(case, t, 'kinematicCloud:alphas'),
                                    len(C)))

@@ -30,6 +30,8 @@ def cells(grid):
     return nx*ny
 
 
+
+
 def write(results, out, settings):
     import matplotlib
     matplotlib.use('Agg')
@@ -46,14 +48,16 @@ def write(results, out, settings):
 
     with open(os.path.join(out, 'runs.csv'), 'w', newline='') as f:
         w = csv.writer(f)
-        w.writerow(['bed', 'variant', 'grid', 'model', 'n_p', 'parcels',
-                    'outcome', 'fail_time_s', 'reason', 'simulated_s',
-                    'steps', 'solver_wall_s', 'wall_per_simulated_s', 'cpu_s',
-                    'resumed'])
+        w.writerow(['bed', 'variant', 'grid', 'model', 'n_p', 'deltaT_s',
+                    'parcels', 'outcome', 'fail_time_s', 'reason',
+                    'simulated_s', 'steps', 'solver_wall_s',
+                    'wall_per_simulated_s', 'cpu_s', 'resumed'])
         for r in sorted(results, key=lambda r: (r['bed'], cells(r['grid']),
-                                                r['model'], r['n_p'])):
+                                                r['model'], r['delta_t'],
+                                                r['n_p'])):
             w.writerow([r['bed'], r['variant'], r['grid'], r['model'], r['n_p'],
-                        r['parcels'], r['outcome'], r['fail_time'], r['reason'],
+                        r['delta_t'], r['parcels'], r['outcome'],
+                        r['fail_time'], r['reason'],
                         r['end_time'], r['steps'], round(r['wall_s'], 1),
                         r['wall_per_simulated_s'] and
                         round(r['wall_per_simulated_s'], 2),
@@ -67,7 +71,7 @@ def write(results, out, settings):
                                        settings['ranks'], settings['variant']),
              '']
     for (bed, variant), grid in sorted(sweep_grid.items()):
-        runs = g[(bed, variant, grid)]
+        runs = [r for r in g[(bed, variant, grid)] if r['role'] == 'sweep']
         tag = 'bed%s-%s' % (bed, variant)
         devs = {m: sweep.method_deviation([r for r in runs if r['model'] == m])
                 for m in models}
@@ -84,7 +88,12 @@ def write(results, out, settings):
 
 
 def section(bed, variant, grid, runs, devs, models, tag):
+    steps = ', '.join('%s %s s' % (NAMES.get(m, m), ', '.join(
+        '%g' % t for t in sorted(set(r['delta_t'] for r in runs
+                                     if r['model'] == m))))
+        for m in models if any(r['model'] == m for r in runs))
     lines = ['## Bed %s, %s grid %s' % (bed, variant, grid), '',
+             'Time step: %s.' % steps, '',
              '| method | n_p | parcels | outcome | wall s per simulated s | '
              'deviation from the smallest n_p (axial, mean) | its noise floor |',
              '|---|---|---|---|---|---|---|']
@@ -127,6 +136,34 @@ def section(bed, variant, grid, runs, devs, models, tag):
     return lines + ['']
 
 
+def equal_deviation(runs, devs):
+    """The cost ratio at equal deviation: the classic method's deviation at
+    its first n_p past its reference, and the largest n_p at which the
+    scaled method (same reference n_p) deviates no more; their parcels and
+    wall seconds per simulated second. None when a method has no
+    deviation, {'scaled_n_p': None, ...} when the scaled method never
+    deviates as little."""
+    c, s = devs.get('none'), devs.get('similarity')
+    if not c or not s or c['reference_n_p'] != s['reference_n_p']:
+        return None
+    n_c = min(c['axial']['per_run'])
+    target = c['axial']['per_run'][n_c]
+    as_good = [n for n, d in s['axial']['per_run'].items() if d <= target]
+    out = dict(reference_n_p=c['reference_n_p'], classic_n_p=n_c,
+               classic_deviation=target, scaled_n_p=None)
+    if not as_good:
+        return out
+    n_s = max(as_good)
+
+    def run(model, n_p):
+        return next(r for r in runs if r['model'] == model and r['n_p'] == n_p)
+    rc, rs = run('none', n_c), run('similarity', n_s)
+    out.update(scaled_n_p=n_s, scaled_deviation=s['axial']['per_run'][n_s],
+               parcel_ratio=rc['parcels']/max(rs['parcels'], 1),
+               time_ratio=rc['wall_per_simulated_s']/rs['wall_per_simulated_s'])
+    return out
+
+
 def reading(runs, devs, models):
     out = []
     have = [m for m in models if devs[m]]
@@ -145,6 +182,22 @@ def reading(runs, devs, models):
         else:
             out.append('- The scaled method does not deviate less: %.2f times '
                        "the classic method's mean axial sigma." % (b/a))
+        eq = equal_deviation(runs, devs)
+        if eq and eq['scaled_n_p'] is None:
+            out.append('- At equal deviation: the classic method deviates '
+                       '%.4f at n_p %d (from n_p %d); the scaled method '
+                       'deviates more than that at every n_p of the sweep.'
+                       % (eq['classic_deviation'], eq['classic_n_p'],
+                          eq['reference_n_p']))
+        elif eq:
+            out.append('- At equal deviation: the classic method deviates '
+                       '%.4f at n_p %d (from n_p %d); the scaled method '
+                       'deviates %.4f at n_p %d: %.1f times fewer parcels and '
+                       '%.1f times less wall time per simulated second.'
+                       % (eq['classic_deviation'], eq['classic_n_p'],
+                          eq['reference_n_p'], eq['scaled_deviation'],
+                          eq['scaled_n_p'], eq['parcel_ratio'],
+                          eq['time_ratio']))
     for m in models:
         failed = sorted(r['n_p'] for r in runs
                         if r['model'] == m and r['outcome'] != 'ok')
@@ -219,7 +272,8 @@ def plot_deviation(plt, devs, path, bed):
     ax[1].set_ylabel('$\\sigma(x)$ of $\\varepsilon_s$')
     ax[2].set_xlabel('x (m)')
     ax[2].set_ylabel('$\\sigma(x)$ of $v_p$ (m/s)')
-    ax[0].legend(fontsize=7)
+    if any(devs.values()):
+        ax[0].legend(fontsize=7)
     for x in ax:
         x.grid(alpha=0.3)
     fig.suptitle('Bed %s: deviation over the n_p sweep (dashed: noise floor)'
@@ -252,7 +306,8 @@ def plot_speed(plt, runs, devs, path, bed):
     ax.set_ylabel('mean deviation from the smallest n_p (axial $\\varepsilon_s$)')
     ax.set_title('Bed %s: speed against accuracy (labels: n_p)' % bed)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
@@ -261,45 +316,55 @@ def plot_speed(plt, runs, devs, path, bed):
 def stability(plt, results, models, out):
     """The map (grid, n_p, method) -> ok / failed at time, per bed."""
     rows = sorted(results, key=lambda r: (r['bed'], cells(r['grid']),
-                                          r['model'], r['n_p']))
+                                          r['model'], r['delta_t'], r['n_p']))
     with open(os.path.join(out, 'stability.csv'), 'w', newline='') as f:
         w = csv.writer(f)
-        w.writerow(['bed', 'grid', 'model', 'n_p', 'outcome', 'fail_time_s',
-                    'reason', 'simulated_s'])
+        w.writerow(['bed', 'grid', 'model', 'deltaT_s', 'n_p', 'outcome',
+                    'fail_time_s', 'reason', 'simulated_s'])
         for r in rows:
-            w.writerow([r['bed'], r['grid'], r['model'], r['n_p'], r['outcome'],
-                        r['fail_time'], r['reason'], r['end_time']])
+            w.writerow([r['bed'], r['grid'], r['model'], r['delta_t'], r['n_p'],
+                        r['outcome'], r['fail_time'], r['reason'],
+                        r['end_time']])
     beds = sorted(set(r['bed'] for r in results))
-    fig, axes = plt.subplots(1, len(beds), figsize=(6*len(beds), 3.5),
+    rows_per_bed = max(len(set((r['grid'], r['model'], r['delta_t'])
+                               for r in results if r['bed'] == b))
+                       for b in beds)
+    fig, axes = plt.subplots(1, len(beds), figsize=(6*len(beds),
+                                                    1.5 + 0.5*rows_per_bed),
                              squeeze=False)
     lines = ['## Stability map', '',
-             '| bed | grid | method | ok at n_p | failed (n_p: outcome at s) |',
-             '|---|---|---|---|---|']
+             '| bed | grid | method | deltaT (s) | ok at n_p | failed (n_p: '
+             'outcome at s) | simulated (s) |',
+             '|---|---|---|---|---|---|---|']
     for ax, bed in zip(axes[0], beds):
         grids = sorted(set(r['grid'] for r in results if r['bed'] == bed),
                        key=cells)
         labels = []
-        for gi, grid in enumerate(grids):
-            for mi, m in enumerate(models):
-                y = gi*len(models) + mi
-                labels.append('%s %s' % (grid, m))
-                sel = [r for r in results if r['bed'] == bed
-                       and r['grid'] == grid and r['model'] == m]
-                for r in sel:
-                    ok = r['outcome'] == 'ok'
-                    ax.plot(r['n_p'], y, 'o' if ok else 'x', ms=8,
-                            color='tab:green' if ok else 'tab:red')
-                    if not ok:
-                        ax.annotate('%s s' % r['fail_time'], (r['n_p'], y),
-                                    textcoords='offset points', xytext=(5, 5),
-                                    fontsize=7)
-                lines.append('| %s | %s | %s | %s | %s |' % (
-                    bed, grid, NAMES.get(m, m),
-                    ', '.join(str(r['n_p']) for r in sel if r['outcome'] == 'ok')
-                    or '-',
-                    ', '.join('%d: %s at %s' % (r['n_p'], r['reason'] or
-                                               r['outcome'], r['fail_time'])
-                              for r in sel if r['outcome'] != 'ok') or '-'))
+        keys = [(grid, m, dt) for grid in grids for m in models
+                for dt in sorted(set(r['delta_t'] for r in results
+                                     if r['bed'] == bed and r['grid'] == grid
+                                     and r['model'] == m))]
+        for y, (grid, m, dt) in enumerate(keys):
+            labels.append('%s %s dt %g' % (grid, m, dt))
+            sel = [r for r in results if r['bed'] == bed
+                   and r['grid'] == grid and r['model'] == m
+                   and r['delta_t'] == dt]
+            for r in sel:
+                ok = r['outcome'] == 'ok'
+                ax.plot(r['n_p'], y, 'o' if ok else 'x', ms=8,
+                        color='tab:green' if ok else 'tab:red')
+                if not ok:
+                    ax.annotate('%s s' % r['fail_time'], (r['n_p'], y),
+                                textcoords='offset points', xytext=(5, 5),
+                                fontsize=7)
+            lines.append('| %s | %s | %s | %g | %s | %s | %s |' % (
+                bed, grid, NAMES.get(m, m), dt,
+                ', '.join(str(r['n_p']) for r in sel if r['outcome'] == 'ok')
+                or '-',
+                ', '.join('%d: %s at %s' % (r['n_p'], r['reason'] or
+                                           r['outcome'], r['fail_time'])
+                          for r in sel if r['outcome'] != 'ok') or '-',
+                '%g' % max(r['end_time'] for r in sel)))
         ax.set_yticks(range(len(labels)))
         ax.set_yticklabels(labels, fontsize=8)
         ax.set_xscale('log')

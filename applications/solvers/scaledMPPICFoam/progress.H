@@ -36,19 +36,33 @@ Description
     const scalar bedHeight =
         (bedTop > -GREAT) ? bedTop - meshBottom : 0;
 
+    // stopAt writeNow (a controlDict edit or the stopAtWriteNow signal)
+    // moves Time's end time out of reach: then against the one it had
+    const bool toEndTime = (runTime.stopAt() == Time::saEndTime);
+    if (toEndTime)
+    {
+        endTime = runTime.endTime().value();
+    }
     const scalar wall = runClock.elapsedTime();
     const scalar done = runTime.value() - startTime;
-    const scalar todo = runTime.endTime().value() - runTime.value();
+    const scalar todo = max(endTime - runTime.value(), 0);
     const scalar left = (done > 0) ? wall*todo/done : 0;
 
     Info<< "Progress: t = " << runTime.timeName()
-        << " / " << runTime.endTime().value()
+        << " / " << endTime
         << " s (" << label(100*done/max(done + todo, SMALL) + 0.5) << "%)"
         << ", parcels " << returnReduce(kinematicCloud.size(), sumOp<label>())
         << ", bed " << bedHeight << " m"
         << ", Co max " << CoNum
-        << ", wall " << label(wall) << " s"
-        << ", left " << label(left) << " s" << nl << endl;
+        << ", wall " << label(wall) << " s";
+    if (toEndTime)
+    {
+        Info<< ", left " << label(left) << " s" << nl << endl;
+    }
+    else
+    {
+        Info<< ", stopping: this time is written" << nl << endl;
+    }
 }
 
 // ************************************************************************* //

@@ -83,6 +83,7 @@ int main(int argc, char *argv[])
 
     clockTime runClock;
     const scalar startTime = runTime.value();
+    scalar endTime = runTime.endTime().value();     // see progress.H
 
     // For the bed height of the progress line
     const vector up(-g.value()/max(mag(g.value()), VSMALL));
