@@ -378,3 +378,37 @@ def test_killed_run_restarts_to_the_uninterrupted_result(tmp_path, ranks):
     print('%d rank(s): largest relative difference at %s s: %.3g'
           % (ranks, end, diff))
     assert diff < 1e-12, diffs
+
+
+def test_stop_signal_writes_and_ends_cleanly(tmp_path):
+    """OpenFOAM's stopAtWriteNowSignal (here 12, SIGUSR2) mid-run: the solver
+    writes the time it is at and ends with End; its progress line says it
+    stops (it converted Time's end time, moved out of reach, to a label:
+    SIGFPE)."""
+    case = restart_case(tmp_path, 'stopped', end=1.0, interval=0.5)
+    fc.run(['foamDictionary', '-entry', 'OptimisationSwitches', '-add', '{}',
+            'system/controlDict'], cwd=case)
+    fc.foam_set(case, 'system/controlDict',
+                'OptimisationSwitches/stopAtWriteNowSignal', 12)
+    log = os.path.join(case, 'log.scaledMPPICFoam')
+    with open(log, 'w') as f:
+        p = subprocess.Popen(['scaledMPPICFoam'], cwd=case, stdout=f,
+                             stderr=subprocess.STDOUT)
+        try:
+            t0 = time.time()
+            while p.poll() is None and time.time() - t0 < 120 and \
+                    '\nTime = 0.01\n' not in open(log).read():
+                time.sleep(0.05)
+            assert p.poll() is None, 'the run ended before the signal'
+            p.send_signal(signal.SIGUSR2)
+            rc = p.wait(timeout=120)
+        finally:
+            if p.poll() is None:
+                p.kill()
+    text = open(log).read()
+    print(text[-1500:])
+    assert rc == 0 and '\nEnd\n' in text
+    assert 'stopping: this time is written' in text
+    t = fc.latest_time(case)
+    assert 0.01 <= float(t) < 0.5          # written where it was stopped
+    assert not os.path.exists(os.path.join(case, 'writeInProgress'))

@@ -69,6 +69,20 @@ def test_tutorial_allrun_quick(tmp_path, bed, end, static, alpha0):
     assert head == ['x_m', 'eps_s', 'v_p_m_per_s'] and len(lateral) > 10
 
 
+def test_allrun_time_step_option(tmp_path):
+    # -deltaT replaces the variant's time step; a bad one is refused
+    case = allrun(tmp_path, 'bubblingBed1', '-deltaT', '5e-4', '-endTime',
+                  '0.002', '-noPlots')
+    out = open(os.path.join(case, 'log.Allrun')).read()
+    assert 'in steps of 0.0005 s' in out
+    log = open(os.path.join(case, 'log.scaledMPPICFoam')).read()
+    assert log.split('\nTime = ')[-1].startswith('0.002\n')
+    assert log.count('\nTime = ') == 4          # 0.002 s in steps of 5e-4
+    for bad in ('0', 'abc'):
+        rc, text = fc.run(['./Allrun', '-deltaT', bad], cwd=case, check=False)
+        assert rc != 0 and '-deltaT needs a time step in s' in text, text
+
+
 def test_parallel_agrees_with_serial(tmp_path):
     """2 METIS ranks against 1 on bed 1 (quick grid, 0.4 s, averages over
     the last 0.2 s): the same parcels and mass; the time-averaged axial
