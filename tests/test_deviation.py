@@ -90,10 +90,13 @@ def test_cost_ratio_at_equal_deviation():
     assert eq['classic_deviation'] == pytest.approx(0.03)
     # the largest n_p that deviates no more than 0.03: 400
     assert eq['scaled_n_p'] == 400
+    # no noise here: within noise is within the deviation itself
+    assert eq['classic_floor'] == 0 and eq['within_noise'] == [200, 400]
     assert eq['parcel_ratio'] == pytest.approx(2.0)
     assert eq['time_ratio'] == pytest.approx(200.0/102.0)
     text = '\n'.join(sweepReport.reading(runs, devs, ['none', 'similarity']))
     assert '2.0 times fewer parcels' in text
+    assert 'n_p 200 classic 0.0300, scaled 0.0100 (scaled less)' in text
     # a scaled method that never deviates as little is said so
     worse = [r if r['model'] == 'none' or r['n_p'] == 100 else
              dict(r, axial=[0.60, 0.30]) for r in runs]

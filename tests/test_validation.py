@@ -119,6 +119,24 @@ def test_reduced_sweep_and_resume(tmp_path):
     assert [t for t in fc.time_dirs(cut) if float(t) >= 0.2 - 1e-9] == \
         ['0.2', '0.25', '0.3', '0.35', '0.4'] and res['snapshots'] == 5
 
+    # -reportOnly: the same report from the completed runs, nothing run
+    again = str(tmp_path/'again')
+    _, log = fc.run([ALLRUN] + ARGS + ['-runs', runs, '-out', again,
+                                       '-reportOnly'], cwd=str(tmp_path))
+    assert '6 done before, 0 to run' in log
+    assert open(os.path.join(again, 'report.md')).read() == \
+        open(os.path.join(out, 'report.md')).read()
+
+
+def test_report_only_runs_nothing(tmp_path):
+    runs = str(tmp_path/'runs')
+    rc, log = fc.run([ALLRUN, '-np', '2000', '-models', 'similarity',
+                      '-reportOnly', '-runs', runs, '-out',
+                      str(tmp_path/'out')], cwd=str(tmp_path))
+    assert '0 done before, 2 to run (-reportOnly: none now)' in log
+    assert '2 run(s) not completed' in log
+    assert not os.path.exists(runs) and not os.path.exists(tmp_path/'out')
+
 
 def test_bad_budget_and_time_step(tmp_path):
     rc, log = fc.run([ALLRUN, '-hours', '0'], cwd=str(tmp_path), check=False)

@@ -149,8 +149,14 @@ def equal_deviation(runs, devs):
     n_c = min(c['axial']['per_run'])
     target = c['axial']['per_run'][n_c]
     as_good = [n for n, d in s['axial']['per_run'].items() if d <= target]
+    # a deviation below its noise floor is noise: the scaled runs within the
+    # larger of the two
+    floor = c['axial']['per_run_floor'][n_c]
     out = dict(reference_n_p=c['reference_n_p'], classic_n_p=n_c,
-               classic_deviation=target, scaled_n_p=None)
+               classic_deviation=target, classic_floor=floor,
+               within_noise=sorted(n for n, d in s['axial']['per_run'].items()
+                                   if d <= max(target, floor)),
+               scaled_n_p=None)
     if not as_good:
         return out
     n_s = max(as_good)
@@ -177,11 +183,22 @@ def reading(runs, devs, models):
     if 'none' in have and 'similarity' in have:
         a, b = devs['none']['axial']['mean'], devs['similarity']['axial']['mean']
         if b < a:
-            out.append('- The scaled method deviates less: %.2f times the '
-                       "classic method's mean axial sigma." % (b/a))
+            out.append('- Over each method\'s own ok runs the scaled method '
+                       "deviates less: %.2f times the classic method's mean "
+                       'axial sigma.' % (b/a))
         else:
-            out.append('- The scaled method does not deviate less: %.2f times '
-                       "the classic method's mean axial sigma." % (b/a))
+            out.append('- Over each method\'s own ok runs the scaled method '
+                       'does not deviate less: %.2f times the classic '
+                       "method's mean axial sigma." % (b/a))
+        c, s = (devs[m]['axial']['per_run'] for m in ('none', 'similarity'))
+        common = sorted(set(c) & set(s))
+        if common and devs['none']['reference_n_p'] == \
+                devs['similarity']['reference_n_p']:
+            out.append('- At the n_p both ran ok (from n_p %d): %s.' % (
+                devs['none']['reference_n_p'], '; '.join(
+                    'n_p %d classic %.4f, scaled %.4f (%s)'
+                    % (n, c[n], s[n], 'scaled less' if s[n] < c[n] else
+                       'scaled not less') for n in common)))
         eq = equal_deviation(runs, devs)
         if eq and eq['scaled_n_p'] is None:
             out.append('- At equal deviation: the classic method deviates '
@@ -198,6 +215,11 @@ def reading(runs, devs, models):
                           eq['reference_n_p'], eq['scaled_deviation'],
                           eq['scaled_n_p'], eq['parcel_ratio'],
                           eq['time_ratio']))
+        if eq:
+            out.append('- Within noise (the larger of that deviation and its '
+                       'noise floor, %.4f): the scaled method at n_p %s.'
+                       % (max(eq['classic_deviation'], eq['classic_floor']),
+                          ', '.join(map(str, eq['within_noise'])) or 'none'))
     for m in models:
         failed = sorted(r['n_p'] for r in runs
                         if r['model'] == m and r['outcome'] != 'ok')
