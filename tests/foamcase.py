@@ -9,6 +9,7 @@ import re
 import shutil
 import subprocess
 import sys
+import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(
     os.path.abspath(__file__))), 'bin'))
@@ -38,6 +39,24 @@ def run(cmd, cwd, log=None, check=True, env=None, timeout=900):
         raise RunError('%s failed (exit %d) in %s:\n%s'
                        % (' '.join(cmd), p.returncode, cwd, p.stdout[-3000:]))
     return p.returncode, p.stdout
+
+
+def signal_when(cmd, cwd, log, ready, sig, timeout=600, end_timeout=300):
+    """Start cmd in cwd (output to log), send it sig once ready() is true
+    (waiting up to timeout s), and return its exit code (waiting up to
+    end_timeout s); fails if cmd ended before the signal."""
+    with open(log, 'w') as f:
+        p = subprocess.Popen(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT)
+        try:
+            deadline = time.time() + timeout
+            while p.poll() is None and time.time() < deadline and not ready():
+                time.sleep(0.05)
+            assert p.poll() is None, '%s ended before the signal' % cmd[0]
+            p.send_signal(sig)
+            return p.wait(timeout=end_timeout)
+        finally:
+            if p.poll() is None:
+                p.kill()
 
 
 def foam_set(case, dict_path, entry, value):

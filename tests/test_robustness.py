@@ -391,20 +391,9 @@ def test_stop_signal_writes_and_ends_cleanly(tmp_path):
     fc.foam_set(case, 'system/controlDict',
                 'OptimisationSwitches/stopAtWriteNowSignal', 12)
     log = os.path.join(case, 'log.scaledMPPICFoam')
-    with open(log, 'w') as f:
-        p = subprocess.Popen(['scaledMPPICFoam'], cwd=case, stdout=f,
-                             stderr=subprocess.STDOUT)
-        try:
-            t0 = time.time()
-            while p.poll() is None and time.time() - t0 < 120 and \
-                    '\nTime = 0.01\n' not in open(log).read():
-                time.sleep(0.05)
-            assert p.poll() is None, 'the run ended before the signal'
-            p.send_signal(signal.SIGUSR2)
-            rc = p.wait(timeout=120)
-        finally:
-            if p.poll() is None:
-                p.kill()
+    rc = fc.signal_when(['scaledMPPICFoam'], case, log,
+                        lambda: '\nTime = 0.01\n' in open(log).read(),
+                        signal.SIGUSR2, timeout=120, end_timeout=120)
     text = open(log).read()
     print(text[-1500:])
     assert rc == 0 and '\nEnd\n' in text

@@ -11,8 +11,6 @@ import json
 import os
 import shutil
 import signal
-import subprocess
-import time
 
 import foamcase as fc
 
@@ -78,23 +76,12 @@ def test_reduced_sweep_and_resume(tmp_path):
     done = os.path.join(d, 'similarity-np2000-dt0.0005', 'result.json')
     stamp = os.path.getmtime(done)
     solver_log = os.path.join(cut, 'log.scaledMPPICFoam')
-    with open(str(tmp_path/'log.stopped'), 'w') as out_log:
-        sweep = subprocess.Popen([ALLRUN] + args, cwd=str(tmp_path),
-                                 stdout=out_log, stderr=subprocess.STDOUT)
-        try:
-            deadline = time.time() + 600
-            while time.time() < deadline and sweep.poll() is None:
-                text = open(solver_log).read()
-                part = text.split('// sweep: continued')
-                if len(part) > 1 and '\nTime = 0.16\n' in part[-1]:
-                    break
-                time.sleep(0.2)
-            assert sweep.poll() is None, 'the sweep ended before the stop'
-            sweep.send_signal(signal.SIGINT)
-            rc = sweep.wait(timeout=300)
-        finally:
-            if sweep.poll() is None:
-                sweep.kill()
+    def continued_past_0_15():
+        part = open(solver_log).read().split('// sweep: continued')
+        return len(part) > 1 and '\nTime = 0.16\n' in part[-1]
+    rc = fc.signal_when([ALLRUN] + args, str(tmp_path),
+                        str(tmp_path/'log.stopped'), continued_past_0_15,
+                        signal.SIGINT)
     log = open(str(tmp_path/'log.stopped')).read()
     print(log[-2000:])
     assert rc == 130 and 'stopped by signal 2' in log
