@@ -132,10 +132,19 @@ BROKEN = {
         lambda c: fc.foam_set(c, CLOUD, 'subModels/packingModel', 'rigid'),
         ['scaledMPPICFoam'], ['rigid', 'explicit', 'implicit',
                               'stressGradient'], 'aborts'),
-    'alphaLinear-above-alphaPacked': (
+    'maxStressCourant-above-1': (
         lambda c: fc.foam_set(c, CLOUD, 'subModels/stressGradientCoeffs/'
-                              'alphaLinear', 0.65),
-        ['scaledMPPICFoam'], ['alphaLinear 0.65', 'alphaPacked 0.6',
+                              'maxStressCourant', 1.5),
+        ['scaledMPPICFoam'], ['maxStressCourant 1.5', '(0, 1]',
+                              'stressGradientCoeffs']),
+    'maxStressCourant-missing': (
+        lambda c: fc.foam_remove(c, CLOUD, 'subModels/stressGradientCoeffs/'
+                                 'maxStressCourant'),
+        ['scaledMPPICFoam'], ['maxStressCourant', 'stressGradientCoeffs']),
+    'alphaLinear-of-an-old-case': (
+        lambda c: fc.foam_set(c, CLOUD, 'subModels/stressGradientCoeffs/'
+                              'alphaLinear', 0.58),
+        ['scaledMPPICFoam'], ['alphaLinear', 'maxStressCourant',
                               'stressGradientCoeffs']),
     'unknown-averagingMethod': (
         lambda c: fc.foam_set(c, CLOUD, 'solution/averagingMethod', 'smooth'),

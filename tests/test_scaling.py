@@ -79,10 +79,15 @@ def set_cloud_nparticle(lag_file, values):
 
 
 def read_corrections(path):
+    """{(origProc, origId): (n_p, dU, below)}: below is true where the
+    averaging stays below the parcel's continuation point (stressGradient;
+    always true for explicit), so that the correction is 1/k^m of tau's."""
     rows = {}
     for line in open(path):
         f = line.split()
-        rows[(int(f[0]), int(f[1]))] = (float(f[2]), tuple(map(float, f[3:6])))
+        below = len(f) < 8 or float(f[7]) < float(f[6])
+        rows[(int(f[0]), int(f[1]))] = (float(f[2]), tuple(map(float, f[3:6])),
+                                        below)
     return rows
 
 
@@ -90,8 +95,12 @@ def read_corrections(path):
 def test_packing_correction_is_one_over_k_per_parcel(tmp_path, packing):
     """Each parcel's packing correction (explicit: before limiting) under
     similarity is 1/k of that under none, k from its own n_p; power with
-    m = 1 is similarity."""
-    case = fc.make_bed(str(tmp_path/'bed'), end_time=0.02,
+    m = 1 is similarity. stressGradient continues the stress above a
+    continuation point that depends on k and the step (0.597 for k = 1 at
+    2e-4 s on 10 mm cells), so its 1/k is exact where the nodes a parcel's
+    correction comes from lie below that point in all three runs: those
+    parcels are compared (the tool writes both figures)."""
+    case = fc.make_bed(str(tmp_path/'bed'), end_time=0.02, alpha_s=0.45,
                        cloud={'subModels/scalingModel': 'none',
                               'subModels/packingModel': packing})
     t = run_solver(case)
@@ -107,19 +116,20 @@ def test_packing_correction_is_one_over_k_per_parcel(tmp_path, packing):
             case, 'postProcessing', 'packingCorrection', t, model + '.dat'))
     none, sim, power = out['none'], out['similarity'], out['power']
     assert none.keys() == sim.keys() == power.keys()
-    corrected = [i for i in none if any(none[i][1])]
+    corrected = [i for i in none if any(none[i][1])
+                 and all(o[i][2] for o in out.values())]
     nps = sorted(set(none[i][0] for i in corrected))
     print('%d parcels, %d corrected, n_p of corrected parcels %s'
           % (len(none), len(corrected), nps))
     assert len(corrected) > 50 and nps == [500.0, 2000.0, 4000.0]
     worst = 0.0
-    for i in none:
-        npi, dn = none[i]
+    for i in corrected:
+        npi, dn, _ = none[i]
         ds = sim[i][1]
         k = npi**(1.0/3)
         scale = max(abs(x) for x in dn) or 1.0
         worst = max(worst, max(abs(a/k - b) for a, b in zip(dn, ds))/scale)
-        assert power[i][1] == ds
+    assert all(power[i][1] == sim[i][1] for i in none)
     print('largest |dU_none/k - dU_similarity| / |dU_none| = %.3g' % worst)
     assert worst < 1e-12
 

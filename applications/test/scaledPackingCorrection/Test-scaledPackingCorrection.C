@@ -22,9 +22,14 @@ Description
     parcel's correction (explicit: before limiting, stressCorrection;
     stressGradient: its velocityCorrection, which has no limiter) to
     postProcessing/packingCorrection/<time>/<scalingModel>.dat as
-        origProcId origId nParticle dUx dUy dUz
+        origProcId origId nParticle dUx dUy dUz [alphaStar alphaMax]
     so that runs with different scaling models can be compared parcel by
-    parcel.
+    parcel. For stressGradient the last two columns are the continuation
+    point of the parcel's factor and the largest volume fraction at the
+    nodes the parcel's correction is interpolated from (dual averaging: the
+    four vertices of its tet, cell centre and three points; otherwise its
+    cell): where alphaMax < alphaStar the correction is the paper's 1/k^m
+    times the stress gradient, with no continuation.
 
 Usage
     Test-scaledPackingCorrection [-time <t> | -latestTime]
@@ -39,6 +44,7 @@ Usage
 #include "ScaledExplicit.H"
 #include "StressGradient.H"
 #include "OFstream.H"
+#include "cloudAverages.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -92,6 +98,32 @@ int main(int argc, char *argv[])
         OFstream os(dir/(cloud.scalingModel().modelType() + ".dat"));
         os.precision(17);
 
+        const auto* stressGradient =
+            dynamic_cast
+            <
+                const PackingModels::StressGradient<basicScaledMPPICCloud>*
+            >(&cloud.packingModel());
+        const AveragingMethod<scalar>* alpha =
+            stressGradient
+          ? &cloudAverage<scalar>(cloud, "volumeAverage")
+          : nullptr;
+
+        // The largest volume fraction at the nodes of a parcel's tet
+        auto nodeMax = [&](const basicScaledMPPICCloud::parcelType& p)
+        {
+            const tetIndices tetIs(p.currentTetIndices());
+            scalar a = (*alpha)[0][tetIs.cell()];
+            if (alpha->size() > 1)
+            {
+                const triFace tri(tetIs.faceTriIs(mesh));
+                for (const label pointi : tri)
+                {
+                    a = max(a, (*alpha)[1][pointi]);
+                }
+            }
+            return a;
+        };
+
         label nCorrected = 0;
         for (auto& p : cloud)
         {
@@ -108,7 +140,17 @@ int main(int argc, char *argv[])
                 ++nCorrected;
             }
             os  << p.origProc() << ' ' << p.origId() << ' ' << p.nParticle()
-                << ' ' << dU.x() << ' ' << dU.y() << ' ' << dU.z() << nl;
+                << ' ' << dU.x() << ' ' << dU.y() << ' ' << dU.z();
+            if (stressGradient)
+            {
+                os  << ' '
+                    << stressGradient->continuationPoint
+                       (
+                           cloud.scalingModel().factor(p.nParticle())
+                       )
+                    << ' ' << nodeMax(p);
+            }
+            os  << nl;
         }
         cloud.packingModel().cacheFields(false);
 

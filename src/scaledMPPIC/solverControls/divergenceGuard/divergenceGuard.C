@@ -18,6 +18,7 @@ License
 #include "divergenceGuard.H"
 #include "Time.H"
 #include "coupledFvPatchFields.H"
+#include "solvedCellSize.H"
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -101,21 +102,21 @@ Foam::tmp<Foam::scalarField> Foam::divergenceGuard::smoothed
 }
 
 
+Foam::scalar Foam::divergenceGuard::defaultPackingTolerance
+(
+    const dictionary& subModels
+)
+{
+    // stressGradient holds the packing limit; the others let dense spots
+    // pass it (measured: see the header)
+    const word model = subModels.getOrDefault<word>("packingModel", "none");
+    return (model == "stressGradient") ? 0.15 : 0.35;
+}
+
+
 Foam::scalar Foam::divergenceGuard::cellSize(const label celli) const
 {
-    // The smallest extent of the cell's bounding box in the solved
-    // directions (a pseudo-2D mesh is one cell deep)
-    const boundBox bb(mesh_.points(), mesh_.cellPoints()[celli], false);
-    const Vector<label>& solved = mesh_.solutionD();
-    scalar size = GREAT;
-    for (direction d = 0; d < vector::nComponents; ++d)
-    {
-        if (solved[d] > 0)
-        {
-            size = min(size, bb.span()[d]);
-        }
-    }
-    return size;
+    return solvedCellSize(mesh_, celli);
 }
 
 

@@ -40,13 +40,15 @@ Description
     A line "divergenceGuard: ..." with the current and largest values is
     logged at every write time.
 
-    Why the tolerance is wide: the smoothed eps_s moves in steps of one
-    parcel's fill over five cells, and the explicit packing model lets dense
-    spots pass alphaPacked. In a healthy run of bubbling bed 1 (quick grid,
-    n_p 2000, phi_1 0.14) its largest value over the bed sat at 0.69-0.75
-    in the first 0.3 s and reached 0.89 for moments within 2 s, while basic
-    (cell) averaging let the same bed pile up to 1.0-1.2 within 0.05 s. The
-    default limit 0.6 + 0.35 lies between.
+    The default tolerance depends on the packing model, measured on
+    healthy runs: with stressGradient (its stress continued where the
+    stress waves reach maxStressCourant) the largest smoothed eps_s was
+    0.62 in 5 s of bubbling bed 1 quick (n_p 1000), 0.70-0.73 in the first
+    0.1 s of a bed whose parcels fill half a cell (phi_1 0.5), so 0.15;
+    OpenFOAM's explicit and implicit models let dense spots pass
+    alphaPacked (0.69-0.75 in the first 0.3 s of bed 1 quick, n_p 2000,
+    and 0.89 for moments within 2 s), so 0.35 for them. Basic (cell)
+    averaging let the same bed pile up to 1.0-1.2 within 0.05 s.
 
 Usage
     In system/controlDict (every entry optional; the defaults shown):
@@ -57,7 +59,8 @@ Usage
         maxCourant          10;     // gas Courant number
         packingLimit        0.6;    // default: alphaPacked of the packing
                                     // model's particleStressModel, else 1
-        packingTolerance    0.35;   // allowed excess of smoothed eps_s
+        packingTolerance    0.15;   // allowed excess of smoothed eps_s
+                                    // (0.35 unless stressGradient)
         packingTime         0.05;   // s: how long it may last
         maxMassLoss         0.01;   // fraction of the solid mass
         requireParcels      true;   // no parcels after the first step
@@ -127,6 +130,9 @@ class divergenceGuard
 
         //- eps_s averaged over each cell and its face neighbours
         tmp<scalarField> smoothed(const volScalarField& theta) const;
+
+        //- The default packingTolerance for the cloud's packing model
+        static scalar defaultPackingTolerance(const dictionary& subModels);
 
         //- The size of a cell in the solved directions (smallest extent)
         scalar cellSize(const label celli) const;

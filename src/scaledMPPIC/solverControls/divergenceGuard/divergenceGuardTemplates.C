@@ -40,7 +40,14 @@ Foam::divergenceGuard::divergenceGuard
             Foam::packingLimit(cloud.subModelProperties(), 1)
         )
     ),
-    packingTolerance_(dict_.getOrDefault<scalar>("packingTolerance", 0.35)),
+    packingTolerance_
+    (
+        dict_.getOrDefault<scalar>
+        (
+            "packingTolerance",
+            defaultPackingTolerance(cloud.subModelProperties())
+        )
+    ),
     packingTime_(dict_.getOrDefault<scalar>("packingTime", 0.05)),
     maxMassLoss_(dict_.getOrDefault<scalar>("maxMassLoss", 0.01)),
     requireParcels_(dict_.getOrDefault<Switch>("requireParcels", true)),

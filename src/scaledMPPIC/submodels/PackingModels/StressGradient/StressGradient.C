@@ -19,6 +19,7 @@ License
 #include "ScaledParticleStress.H"
 #include "IOmanip.H"
 #include "cloudAverages.H"
+#include "solvedCellSize.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -30,30 +31,45 @@ Foam::PackingModels::StressGradient<CloudType>::StressGradient
 )
 :
     PackingModel<CloudType>(dict, owner, typeName),
-    alphaLinear_(this->coeffDict().template get<scalar>("alphaLinear")),
+    maxStressCourant_(0),
+    cellSize_(smallestSolvedCellSize(owner.mesh())),
+    slope_(0),
+    factors_(),
+    binned_(false),
+    alphaStar_(),
     volumeAverage_(nullptr),
-    stressAverage_(nullptr)
+    stressAverage_(),
+    excessAverage_(),
+    loggedDeltaT_(-1),
+    loggedFactors_()
 {
+    const dictionary& coeffs = this->coeffDict();
     const dictionary& stressDict =
-        this->coeffDict().subDict(ParticleStressModel::typeName);
+        coeffs.subDict(ParticleStressModel::typeName);
     ScaledParticleStress::checkPackingLimit(stressDict);
 
-    const scalar alphaPacked = this->particleStressModel_->alphaPacked();
-    if (!(alphaLinear_ > 0 && alphaLinear_ < alphaPacked))
+    if (coeffs.found("alphaLinear"))
     {
-        FatalIOErrorInFunction(this->coeffDict())
-            << setprecision(6) << "alphaLinear " << alphaLinear_
-            << ": the solids fraction above which the stress is continued"
-            << " linearly must lie in (0, "
-            << "alphaPacked " << alphaPacked << ")" << exit(FatalIOError);
+        FatalIOErrorInFunction(coeffs)
+            << "alphaLinear is no longer an entry of stressGradientCoeffs:"
+            << " the stress is continued where its stress-wave Courant"
+            << " number reaches maxStressCourant (in (0, 1], e.g. 0.5)."
+            << " Replace alphaLinear by maxStressCourant."
+            << exit(FatalIOError);
     }
 
-    const scalarField a(1, alphaLinear_), one(1, 1.0);
-    Info<< "    stressGradient: tau(alphaLinear " << alphaLinear_ << ") = "
-        << this->particleStressModel_->tau(a, one, one)()[0]
-        << ", slope above "
-        << this->particleStressModel_->dTaudTheta(a, one, one)()[0]
-        << " (stress units of the model)" << endl;
+    maxStressCourant_ = coeffs.get<scalar>("maxStressCourant");
+    if (!(maxStressCourant_ > 0 && maxStressCourant_ <= 1))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << setprecision(6) << "maxStressCourant " << maxStressCourant_
+            << ": the largest c deltaT/h of the stress waves must lie in"
+            << " (0, 1]" << exit(FatalIOError);
+    }
+
+    Info<< "    stressGradient: stress continued where c deltaT/h reaches "
+        << maxStressCourant_ << ", h = " << cellSize_ << " m (smallest cell"
+        << " in the solved directions)" << endl;
 }
 
 
@@ -64,33 +80,189 @@ Foam::PackingModels::StressGradient<CloudType>::StressGradient
 )
 :
     PackingModel<CloudType>(cm),
-    alphaLinear_(cm.alphaLinear_),
+    maxStressCourant_(cm.maxStressCourant_),
+    cellSize_(cm.cellSize_),
+    slope_(cm.slope_),
+    factors_(cm.factors_),
+    binned_(cm.binned_),
+    alphaStar_(cm.alphaStar_),
     volumeAverage_(cm.volumeAverage_),
-    stressAverage_(cm.stressAverage_.valid() ? cm.stressAverage_->clone() : nullptr)
+    stressAverage_(),
+    excessAverage_(),
+    loggedDeltaT_(cm.loggedDeltaT_),
+    loggedFactors_(cm.loggedFactors_)
 {}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::PackingModels::StressGradient<CloudType>::collectFactors()
+{
+    const auto& scaling = this->owner().scalingModel();
+
+    // This processor's distinct factors (stop counting past nBins)
+    DynamicList<scalar> local;
+    scalar fMin = GREAT, fMax = -GREAT;
+    for (const auto& p : this->owner())
+    {
+        const scalar f = scaling.factor(p.nParticle());
+        fMin = min(fMin, f);
+        fMax = max(fMax, f);
+        if (local.size() <= nBins && !local.found(f))
+        {
+            local.append(f);
+        }
+    }
+    reduce(fMin, minOp<scalar>());
+    reduce(fMax, maxOp<scalar>());
+
+    // All processors' factors, so that the fields agree across them
+    List<scalarList> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = local;
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+
+    DynamicList<scalar> distinct;
+    for (const scalarList& fs : all)
+    {
+        for (const scalar f : fs)
+        {
+            if (!distinct.found(f))
+            {
+                distinct.append(f);
+            }
+        }
+    }
+
+    binned_ = distinct.size() > nBins;
+    if (!binned_)
+    {
+        sort(distinct);
+        factors_ = distinct;
+        return;
+    }
+
+    // Logarithmic bins over [fMin, fMax]; each holds its upper edge
+    factors_.setSize(nBins);
+    const scalar r = pow(fMax/fMin, 1.0/nBins);
+    forAll(factors_, b)
+    {
+        factors_[b] = (b == nBins - 1) ? fMax : fMin*pow(r, b + 1);
+    }
+}
+
+
+template<class CloudType>
+Foam::label Foam::PackingModels::StressGradient<CloudType>::factorIndex
+(
+    const scalar factor
+) const
+{
+    if (binned_)
+    {
+        // The first bin whose upper edge is not below the factor
+        forAll(factors_, b)
+        {
+            if (factor <= factors_[b]*(1 + 1e-12))
+            {
+                return b;
+            }
+        }
+        return factors_.size() - 1;
+    }
+
+    // The nearest of the distinct factors (exact for the parcels seen)
+    label best = 0;
+    forAll(factors_, i)
+    {
+        if (mag(factors_[i] - factor) < mag(factors_[best] - factor))
+        {
+            best = i;
+        }
+    }
+    return best;
+}
+
+
+template<class CloudType>
+void Foam::PackingModels::StressGradient<CloudType>::logContinuation
+(
+    const scalar deltaT
+)
+{
+    if (deltaT == loggedDeltaT_ && factors_ == loggedFactors_)
+    {
+        return;
+    }
+    loggedDeltaT_ = deltaT;
+    loggedFactors_ = factors_;
+
+    Info<< "    stressGradient: deltaT " << deltaT << ", slope above the"
+        << " continuation rho_p (Co h/deltaT)^2 = " << slope_ << nl;
+    forAll(factors_, i)
+    {
+        Info<< "        1/k^m " << factors_[i]
+            << (binned_ ? " (bin's largest)" : "")
+            << ": stress continued above eps_s " << alphaStar_[i] << nl;
+    }
+    Info<< endl;
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
-Foam::tmp<Foam::Field<Foam::scalar>>
-Foam::PackingModels::StressGradient<CloudType>::tau
+Foam::scalar
+Foam::PackingModels::StressGradient<CloudType>::continuationPoint
 (
-    const Field<scalar>& alpha,
-    const Field<scalar>& rho,
-    const Field<scalar>& uSqr
+    const scalar factor,
+    const scalar slope
 ) const
 {
-    const scalarField bounded(min(alpha, alphaLinear_));
-    const scalarField excess(max(alpha - alphaLinear_, scalar(0)));
+    // f dtau/dalpha grows with alpha (Eq. 26): bisect for where it reaches
+    // the slope. dtau/dalpha divides by alpha, so start just above zero.
+    const scalarField one(1, 1.0), zero(1, 0.0);
+    auto fSlope = [&](const scalar a)
+    {
+        return
+            factor
+           *this->particleStressModel_->dTaudTheta(scalarField(1, a), one, zero)
+            ()[0];
+    };
 
-    // The slope at alphaLinear (taken there: the model's slope may divide
-    // by alpha, which is zero in empty cells)
-    const scalarField atLinear(alpha.size(), alphaLinear_);
+    scalar lo = 1e-6, hi = this->particleStressModel_->alphaPacked();
+    if (fSlope(lo) >= slope)
+    {
+        return lo;
+    }
+    if (fSlope(hi) <= slope)
+    {
+        return hi;
+    }
+    for (label iter = 0; iter < 60; ++iter)
+    {
+        const scalar mid = 0.5*(lo + hi);
+        (fSlope(mid) < slope ? lo : hi) = mid;
+    }
+    return lo;
+}
 
+
+template<class CloudType>
+Foam::tmp<Foam::Field<Foam::scalar>>
+Foam::PackingModels::StressGradient<CloudType>::scaledStress
+(
+    const Field<scalar>& alpha,
+    const scalar factor,
+    const scalar slope
+) const
+{
+    const scalar aStar = continuationPoint(factor, slope);
+    const scalarField rho(alpha.size(), 1.0), uSqr(alpha.size(), 0.0);
     return
-        this->particleStressModel_->tau(bounded, rho, uSqr)
-      + excess*this->particleStressModel_->dTaudTheta(atLinear, rho, uSqr);
+        factor*this->particleStressModel_->tau(min(alpha, aStar), rho, uSqr)
+      + slope*max(alpha - aStar, scalar(0));
 }
 
 
@@ -102,27 +274,72 @@ void Foam::PackingModels::StressGradient<CloudType>::cacheFields
 {
     PackingModel<CloudType>::cacheFields(store);
 
+    stressAverage_.clear();
+    excessAverage_.clear();
     if (!store)
     {
         volumeAverage_ = nullptr;
-        stressAverage_.clear();
         return;
     }
 
-    volumeAverage_ = &cloudAverage<scalar>(this->owner(), "volumeAverage");
-    const auto& rhoAverage = cloudAverage<scalar>(this->owner(), "rhoAverage");
-    const auto& uSqrAverage =
-        cloudAverage<scalar>(this->owner(), "uSqrAverage");
+    const CloudType& cloud = this->owner();
+    volumeAverage_ = &cloudAverage<scalar>(cloud, "volumeAverage");
+    const auto& rhoAverage = cloudAverage<scalar>(cloud, "rhoAverage");
+    const auto& uSqrAverage = cloudAverage<scalar>(cloud, "uSqrAverage");
 
-    stressAverage_ = newCloudAverage<scalar>(this->owner(), "stressAverage");
-
-    // The averaging's values (cells, and points for dual averaging), each
-    // list through the bounded stress
-    AveragingMethod<scalar>& stress = stressAverage_();
-    forAll(stress, i)
+    collectFactors();
+    if (factors_.empty())
     {
-        stress[i] = tau((*volumeAverage_)[i], rhoAverage[i], uSqrAverage[i]);
+        return;
     }
+
+    // The slope at which c deltaT/h = maxStressCourant, for the lightest
+    // parcels (the fastest waves)
+    scalar rhoMin = GREAT;
+    for (const auto& p : cloud)
+    {
+        rhoMin = min(rhoMin, p.rho());
+    }
+    reduce(rhoMin, minOp<scalar>());
+    const scalar deltaT = cloud.db().time().deltaTValue();
+    slope_ = rhoMin*sqr(maxStressCourant_*cellSize_/deltaT);
+
+    alphaStar_.setSize(factors_.size());
+    stressAverage_.setSize(factors_.size());
+    excessAverage_.setSize(factors_.size());
+    forAll(factors_, i)
+    {
+        const scalar aStar = continuationPoint(factors_[i], slope_);
+        alphaStar_[i] = aStar;
+
+        stressAverage_.set
+        (
+            i,
+            newCloudAverage<scalar>(cloud, "stressAverage" + Foam::name(i))
+        );
+        excessAverage_.set
+        (
+            i,
+            newCloudAverage<scalar>(cloud, "stressExcess" + Foam::name(i))
+        );
+
+        // The averaging's values (cells, and points for dual averaging)
+        AveragingMethod<scalar>& stress = stressAverage_[i];
+        AveragingMethod<scalar>& excess = excessAverage_[i];
+        forAll(stress, j)
+        {
+            const Field<scalar>& alpha = (*volumeAverage_)[j];
+            stress[j] = this->particleStressModel_->tau
+            (
+                min(alpha, aStar),
+                rhoAverage[j],
+                uSqrAverage[j]
+            );
+            excess[j] = max(alpha - aStar, scalar(0));
+        }
+    }
+
+    logContinuation(deltaT);
 }
 
 
@@ -139,13 +356,18 @@ Foam::PackingModels::StressGradient<CloudType>::velocityCorrection
     // Bounded below: a parcel alone in dilute gas feels a vanishing stress
     const scalar alpha =
         max(volumeAverage_->interpolate(p.coordinates(), tetIs), 1e-3);
-    const vector tauGrad =
-        stressAverage_->interpolateGrad(p.coordinates(), tetIs);
 
-    // 1/k^m of this parcel: the scaled inter-particle force (Eq. 43)
-    return
-        this->owner().scalingModel().factor(p.nParticle())
-       *(-deltaT*tauGrad/(p.rho()*alpha));
+    // 1/k^m of this parcel: the scaled inter-particle force (Eq. 43) ...
+    const scalar f = this->owner().scalingModel().factor(p.nParticle());
+    const label i = factorIndex(f);
+    vector tauGrad =
+        f*stressAverage_[i].interpolateGrad(p.coordinates(), tetIs);
+
+    // ... and above its continuation point the slope that the step allows
+    tauGrad +=
+        slope_*excessAverage_[i].interpolateGrad(p.coordinates(), tetIs);
+
+    return -deltaT*tauGrad/(p.rho()*alpha);
 }
 
 

@@ -20,27 +20,54 @@ Description
     The inter-particle force of the MP-PIC parcel equation (paper Eq. 25,
     43) applied to every parcel, as in the original MP-PIC of Snider:
 
-        dU = -(1/k^m) dt grad(tau)/(rho_p alpha)          (paper Eq. 35, 43)
+        dU = -dt grad(tau_f)/(rho_p alpha),   tau_f = (1/k^m) tau
+                                                  (paper Eq. 26, 35, 43)
 
     with the particle stress tau of a particle stress model (for example
-    HarrisCrighton, paper Eq. 26) on the cloud's averaging, and 1/k^m of the
-    parcel from the cloud's scaling model.
+    HarrisCrighton, paper Eq. 26) on the cloud's averaging, and f = 1/k^m of
+    the parcel from the cloud's scaling model.
 
     Why not OpenFOAM's explicit model: that model corrects only parcels that
     move up the volume-fraction gradient and limits the correction by their
     own velocity, so its corrections do not sum to the stress force; in a
     bubbling bed their sum is a net downward force of 0.2-0.4 g that takes
     the drag beyond the bed weight and holds the bed still. Here every parcel
-    gets its share of -grad(tau): over the bed the corrections sum to the
+    gets its share of -grad(tau_f): over the bed the corrections sum to the
     stress on the walls, and momentum is exchanged only between parcels.
 
-    Why the stress is continued linearly above alphaLinear: Eq. 26 diverges
-    at alphaPacked, and an explicit force with the slope dtau/dalpha gives
-    waves of speed c = sqrt(dtau/dalpha/(k^m rho_p)) in the packing; a time
-    step is stable while c deltaT is below the cell size. Above alphaLinear
-    (below alphaPacked) tau is continued with its slope there, so that c is
-    bounded and a cell that parcel noise fills beyond alphaPacked is pushed
-    apart by a finite force. Below alphaLinear tau is the model's.
+    The packing limit. Eq. 26 diverges at alphaPacked, so a stress divided
+    by k still stops the packing just below alphaPacked, only closer to it:
+    near packing tau ~ 1/(alphaPacked - alpha), and k times the stress is
+    reached k times closer. An explicit force with the slope f dtau/dalpha
+    carries waves of speed
+
+        c = sqrt(f dtau/dalpha / rho_p)
+
+    and is stable while c deltaT stays below the cell size h. The time step
+    pays for the stiffness: tau_f is the paper's f tau up to the solids
+    fraction alpha*_f where c reaches maxStressCourant h/deltaT, and is
+    continued above it with that slope,
+
+        tau_f = f tau(alpha*_f) + rho_p (Co h/deltaT)^2 (alpha - alpha*_f)
+
+    so that c deltaT/h never exceeds Co = maxStressCourant. The continuation
+    point depends on f: since f dtau/dalpha grows like f/(alphaPacked -
+    alpha)^2, alpha*_f is sqrt(k^m) times closer to alphaPacked for the
+    scaled parcels, and the slope above it is the same for every k. A
+    smaller deltaT moves alpha*_f towards alphaPacked (Eq. 26 itself as
+    deltaT -> 0). Below alpha*_f the factor 1/k^m is exactly the paper's.
+    (The previous form continued tau linearly above a fixed alphaLinear and
+    then divided by k: at k = 10 a dense cell needed eps_s ~ 0.75 before it
+    pushed back as Eq. 26 does at 0.6, and bubbling beds over-packed.)
+
+    h is the smallest cell size of the mesh in its solved directions, rho_p
+    the smallest parcel density, and alpha*_f is found from the stress
+    model's dtau/dalpha at that density and zero velocity variance (exact
+    for HarrisCrighton, whose stress depends on alpha only). One pair of
+    averaged fields (f-free stress up to alpha*, excess above it) is kept
+    for each distinct factor of the cloud's parcels (all processors), up to
+    16; with more, the factors share 16 logarithmic bins, each continued
+    where its largest factor reaches the bound (so no parcel exceeds it).
 
 Usage
     \verbatim
@@ -58,7 +85,7 @@ Usage
                 beta        2.0;
                 eps         1.0e-7;
             }
-            alphaLinear     0.58;   // tau continued linearly above
+            maxStressCourant 0.5;   // c deltaT/h of the stress waves, (0, 1]
         }
     }
     \endverbatim
@@ -73,6 +100,7 @@ SourceFiles
 
 #include "PackingModel.H"
 #include "AveragingMethod.H"
+#include "PtrList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -88,14 +116,50 @@ class StressGradient
 {
     // Private data
 
-        //- Solids fraction above which tau is continued linearly
-        scalar alphaLinear_;
+        //- The largest stress-wave Courant number c deltaT/h
+        scalar maxStressCourant_;
 
-        //- Volume fraction average (the cloud's)
+        //- The smallest cell size of the mesh in its solved directions
+        scalar cellSize_;
+
+        //- The slope of the continued stress, rho_p (Co h/deltaT)^2
+        scalar slope_;
+
+        //- The factors whose continuation points are alphaStar_ (exact
+        //  factors, or the largest factor of each logarithmic bin)
+        scalarList factors_;
+
+        //- Whether factors_ are bins (more distinct factors than bins)
+        bool binned_;
+
+        //- The continuation point of each factor (bin)
+        scalarList alphaStar_;
+
+        //- The volume fraction average (the cloud's)
         const AveragingMethod<scalar>* volumeAverage_;
 
-        //- Stress average field
-        autoPtr<AveragingMethod<scalar>> stressAverage_;
+        //- Per factor: the stress tau(min(alpha, alpha*)), without f
+        PtrList<AveragingMethod<scalar>> stressAverage_;
+
+        //- Per factor: the excess max(alpha - alpha*, 0)
+        PtrList<AveragingMethod<scalar>> excessAverage_;
+
+        //- The step and factors of the last logged continuation
+        scalar loggedDeltaT_;
+        scalarList loggedFactors_;
+
+
+    // Private Member Functions
+
+        //- The distinct factors of the parcels on all processors, or the
+        //  largest factor of each of nBins logarithmic bins
+        void collectFactors();
+
+        //- The index in factors_ for a parcel's factor
+        label factorIndex(const scalar factor) const;
+
+        //- Log the continuation points when the step or factors change
+        void logContinuation(const scalar deltaT);
 
 
 public:
@@ -128,15 +192,48 @@ public:
 
     // Member Functions
 
-        //- The stress: the model's up to alphaLinear, linear above
-        tmp<Field<scalar>> tau
+        //- The most distinct factors kept exactly
+        static const label nBins = 16;
+
+        //- The solids fraction alpha* at which f dtau/dalpha reaches the
+        //  slope: the stress is continued linearly above it
+        scalar continuationPoint(const scalar factor, const scalar slope)
+            const;
+
+        //- The continued stress tau_f of a factor (parcels' density, zero
+        //  velocity variance) at the given slope
+        tmp<Field<scalar>> scaledStress
         (
             const Field<scalar>& alpha,
-            const Field<scalar>& rho,
-            const Field<scalar>& uSqr
+            const scalar factor,
+            const scalar slope
         ) const;
 
-        //- Compute (store true) or free (false) the stress field
+        //- The slope above the continuation points at this step
+        scalar slope() const
+        {
+            return slope_;
+        }
+
+        //- The smallest cell size in the solved directions
+        scalar cellSize() const
+        {
+            return cellSize_;
+        }
+
+        //- The largest stress-wave Courant number
+        scalar maxStressCourant() const
+        {
+            return maxStressCourant_;
+        }
+
+        //- The continuation point of a parcel's factor at this step
+        scalar continuationPoint(const scalar factor) const
+        {
+            return alphaStar_[factorIndex(factor)];
+        }
+
+        //- Compute (store true) or free (false) the stress fields
         virtual void cacheFields(const bool store);
 
         //- The velocity correction of a parcel
