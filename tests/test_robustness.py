@@ -240,26 +240,8 @@ def test_guard_thresholds_come_from_the_dictionary(base, tmp_path):
                      err)
 
 
-def test_guard_stops_a_bed_that_loses_its_solids(base, tmp_path):
-    """Parcels that touch a side wall leave (escape) in a bed fluidized at
-    0.3 m/s: the guard stops the run once more than maxMassLoss of the solid
-    mass is gone."""
-    case = copy_case(base, tmp_path/'leak')
-    path = os.path.join(case, CLOUD)
-    text, n = re.subn(r'walls\s*\{\s*type\s+rebound\s*;[^}]*\}',
-                      'walls { type escape; }', open(path).read())
-    assert n == 1
-    open(path, 'w').write(text)
-    fc.foam_set(case, 'system/caseSettings', 'inletVelocity', 0.3)
-    fc.foam_set(case, CONTROL, 'endTime', 0.2)
-    fc.foam_set(case, CONTROL, 'divergenceGuard', '{ maxMassLoss 0.005; }')
-    rc, out = fc.run(['scaledMPPICFoam'], cwd=case, check=False, timeout=300)
-    err = out[out.find('FOAM FATAL'):]
-    print(err[:900])
-    assert rc != 0
-    assert re.search(r'the solid mass \S+ kg is \S+% below the most the cloud'
-                     r' held', err)
-    assert 'more than maxMassLoss 0.005' in err
+# The mass check's tests are with the open systems (test_open_systems.py):
+# escape patches are not a loss, removal at an undeclared patch is.
 
 
 # ------------------------------------------------------------------ restarts

@@ -33,8 +33,11 @@ def solids_volumes(case):
 @pytest.mark.parametrize('ranks', [1, 2])
 def test_dual_deposition_holds_the_parcel_volume(tmp_path, ranks):
     cases = {}
+    # cells 10 mm, a step of 1e-3 s (the tutorials' cell size per step):
+    # at 2e-4 s the stressGradient continuation is 25 times stiffer and its
+    # kicks gathered 0.9 of solids in single cells of the cell method
     for method in ('dual', 'cell'):
-        case = fc.make_bed(str(tmp_path/method), end_time=0.01,
+        case = fc.make_bed(str(tmp_path/method), end_time=0.01, delta_t=1e-3,
                            cloud={'solution/solidsFraction': method})
         fc.run(['postProcess', '-func', 'writeCellVolumes', '-time', '0'],
                cwd=case, log='log.writeCellVolumes')

@@ -28,10 +28,14 @@ Description
       at the start, or hit by a slug, relaxes within a few hundredths of a
       second; parcels too large for their cells never do);
     - the gas Courant number stays below maxCourant;
-    - the solid mass stays above (1 - maxMassLoss) of the largest mass the
-      cloud held (nothing leaves a closed bed);
-    - after the first step the cloud holds parcels (requireParcels: a bed
-      with none is a broken positions file, not a bed).
+    - no more than maxMassLoss of the solid mass vanishes: the cloud's mass
+      is compared with what its injection models added, less what left
+      through the patches its patch interaction declares an escape
+      (EscapeAccounting), so an open system (an injection, an escape
+      outlet) passes and a closed bed must keep its mass;
+    - once the earliest injection has started (its SOI) and a step has
+      passed, the cloud holds parcels (requireParcels: a bed with none is a
+      broken positions file, not a bed).
     On a failure it writes the state at that time (for inspection), names the
     time, the check, the cell or the parcel count and the likely cause (the
     fill phi_1 = n_p V_p/V_cell of the fullest parcel and its size k d_p,
@@ -108,8 +112,15 @@ class divergenceGuard
         //- Since when the smoothed eps_s has been over the limit (or -1)
         scalar overPackedSince_;
 
-        //- The largest solid mass the cloud has held
+        //- The largest solid mass the cloud has held or was expected to
         scalar massMax_;
+
+        //- The solid mass not accounted for by the injection and escape
+        //  totals at the first check (the mass a restart starts with)
+        scalar massBase_;
+
+        //- Whether massBase_ is set
+        bool massBaseSet_;
 
         //- The largest smoothed eps_s and Courant number so far
         scalar alphaMaxSeen_;
@@ -139,6 +150,15 @@ class divergenceGuard
 
         //- Write the state, then stop with the message
         void fail(const string& what, const string& cause) const;
+
+        //- The earliest start of injection (SOI) of the cloud's injection
+        //  models, or -GREAT without any
+        template<class CloudType>
+        static scalar earliestInjection(const CloudType& cloud);
+
+        //- The mass the injection models added in all, on all processors
+        template<class CloudType>
+        static scalar massInjected(const CloudType& cloud);
 
         //- The parcel that fills the largest part of its cell: a line
         //  that says phi_1 and k d_p against the cell size

@@ -54,6 +54,8 @@ Foam::divergenceGuard::divergenceGuard
     checked_(false),
     overPackedSince_(-1),
     massMax_(0),
+    massBase_(0),
+    massBaseSet_(false),
     alphaMaxSeen_(0),
     CoMaxSeen_(0),
     stencilSize_(stencilSizes())
@@ -85,7 +87,8 @@ Foam::divergenceGuard::divergenceGuard
             << ", eps_s (smoothed) exceeds " << packingLimit_
             << " + " << packingTolerance_ << " for " << packingTime_
             << " s, or more than " << 100*maxMassLoss_
-            << "% of the solid mass leaves" << nl << endl;
+            << "% of the solid mass vanishes (not through an escape patch)"
+            << nl << endl;
     }
 }
 
@@ -136,6 +139,33 @@ Foam::string Foam::divergenceGuard::parcelFill(const CloudType& cloud) const
 }
 
 
+template<class CloudType>
+Foam::scalar Foam::divergenceGuard::earliestInjection(const CloudType& cloud)
+{
+    scalar soi = GREAT;
+    bool any = false;
+    for (const auto& injector : cloud.injectors())
+    {
+        soi = min(soi, injector.timeStart());
+        any = true;
+    }
+    return any ? soi : -GREAT;
+}
+
+
+template<class CloudType>
+Foam::scalar Foam::divergenceGuard::massInjected(const CloudType& cloud)
+{
+    // Each model's total is already summed over the processors
+    scalar mass = 0;
+    for (const auto& injector : cloud.injectors())
+    {
+        mass += injector.massInjected();
+    }
+    return mass;
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
@@ -153,15 +183,24 @@ void Foam::divergenceGuard::check
         return;
     }
 
-    if (!checked_ && requireParcels_)
+    // Parcels once the earliest injection has run for a step (an
+    // injection that starts later, as in OpenFOAM's cyclone tutorial, is
+    // waited for)
+    const scalar deltaT = mesh_.time().deltaTValue();
+    if
+    (
+        !checked_ && requireParcels_
+     && mesh_.time().value() >= earliestInjection(cloud) + deltaT*(1 - 1e-6)
+    )
     {
         checked_ = true;
         if (returnReduce(cloud.size(), sumOp<label>()) == 0)
         {
             FatalErrorInFunction
-                << "The cloud " << cloud.name() << " holds no parcels after"
-                << " the first time step: its injection models (the"
-                << " positionsFile of a manualInjection) gave none. See "
+                << "The cloud " << cloud.name() << " holds no parcels one"
+                << " time step after its earliest injection started: its"
+                << " injection models (the positionsFile of a"
+                << " manualInjection) gave none. See "
                 << cloud.particleProperties().name()
                 << "/subModels/injectionModels, or set requireParcels false"
                 << " in " << mesh_.time().controlDict().name()
@@ -248,20 +287,35 @@ void Foam::divergenceGuard::check
         );
     }
 
-    // Solid mass that left the domain
-    massMax_ = max(massMax_, mass);
-    if (massMax_ > 0 && mass < (1 - maxMassLoss_)*massMax_)
+    // Solid mass that vanished: the cloud against what the injections
+    // added less what left through escape patches
+    const scalar injected = massInjected(cloud);
+    const scalar escaped = returnReduce(cloud.escapedMass(), sumOp<scalar>());
+    if (!massBaseSet_)
+    {
+        massBase_ = mass - injected + escaped;
+        massBaseSet_ = true;
+    }
+    const scalar expected = massBase_ + injected - escaped;
+    massMax_ = max(massMax_, max(mass, expected));
+    const scalar lost = expected - mass;
+    if (massMax_ > 0 && lost > maxMassLoss_*massMax_)
     {
         OStringStream os;
-        os  << "the solid mass " << mass << " kg is "
-            << 100*(1 - mass/massMax_) << "% below the most the cloud held ("
-            << massMax_ << " kg), more than maxMassLoss " << maxMassLoss_
+        os  << "the solid mass " << mass << " kg is " << lost << " kg ("
+            << 100*lost/massMax_ << "% of the most the cloud held) below"
+            << " what the injection models added less what left through"
+            << " escape patches (" << expected << " kg; escaped "
+            << escaped << " kg), more than maxMassLoss " << maxMassLoss_
             << "; parcels " << returnReduce(cloud.size(), sumOp<label>());
         fail
         (
             os.str(),
-            "Parcels left through an open patch: see the patchInteraction"
-            " model, or the bed expanded to the outlet."
+            "Parcels left through a patch that the patchInteraction model"
+            " does not declare an escape (OpenFOAM removes parcels that hit"
+            " a non-wall patch under standardWallInteraction or none), or"
+            " were lost in the tracking. Declare open boundaries escape"
+            " (localInteraction) or make them rebound."
         );
     }
 
@@ -271,7 +325,8 @@ void Foam::divergenceGuard::check
             << " (largest so far " << alphaMaxSeen_ << "), gas Courant number"
             << " largest so far " << CoMaxSeen_ << "; solid mass "
             << mass << " kg (" << 100*mass/max(massMax_, VSMALL)
-            << "% of the most held)" << nl << endl;
+            << "% of the most held; escaped " << escaped << " kg)" << nl
+            << endl;
     }
 }
 

@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "ScalingCloud.H"
+#include "EscapeAccounting.H"
 #include "dualDeposition.H"
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -109,6 +110,9 @@ Foam::ScalingCloud<CloudType>::ScalingCloud
     dualSolidsFraction_(readSolidsFraction())
 {
     checkProperties();
+
+    // The mass through the case's escape patches, for the divergence guard
+    this->functions().append(new EscapeAccounting<CloudType>(*this));
 }
 
 
@@ -140,6 +144,23 @@ Foam::ScalingCloud<CloudType>::ScalingCloud
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::scalar Foam::ScalingCloud<CloudType>::escapedMass() const
+{
+    // KinematicCloud gives its function objects without const access
+    scalar mass = 0;
+    for (const auto& fo : const_cast<ScalingCloud&>(*this).functions())
+    {
+        if (isA<EscapeAccounting<CloudType>>(fo))
+        {
+            mass +=
+                refCast<const EscapeAccounting<CloudType>>(fo).escapedMass();
+        }
+    }
+    return mass;
+}
+
 
 template<class CloudType>
 Foam::tmp<Foam::volScalarField>

@@ -29,6 +29,8 @@ Description
     before the MPPIC sub-models, which may therefore use what it owns:
     the scaling model (subModels/scalingModel) that gives the packing
     models the factor 1/k^m of a parcel (see ScalingModel).
+    It adds the cloud function object EscapeAccounting, which sums the mass
+    leaving through escape patches (escapedMass()) for the divergence guard.
     It also rejects parcel properties that would make the run meaningless
     (rho0, alphaMax, nParticle of the injection models), and gives the gas
     its solids volume fraction (solidsFraction()) as the case selects.
@@ -146,6 +148,10 @@ public:
         {
             return *scalingModel_;
         }
+
+        //- Solid mass that left through the patches the patch interaction
+        //  declares an escape, on this processor (EscapeAccounting)
+        scalar escapedMass() const;
 
         //- The solids volume fraction the gas sees (solution/solidsFraction)
         tmp<volScalarField> solidsFraction() const;

@@ -38,6 +38,7 @@ Description
 
 #include "EMMSBubblingDragForce.H"
 #include "SolidsFields.H"
+#include "EscapeAccounting.H"
 
 #include "NoScaling.H"
 #include "Similarity.H"
@@ -53,6 +54,16 @@ makeScalingModelType(PowerScaling, basicScaledMPPICCloud);
 // Into OpenFOAM's force table of the kinematic cloud (a name of our own)
 makeParticleForceModelType(EMMSBubblingDragForce, basicScaledMPPICCloud);
 makeCloudFunctionObjectType(SolidsFields, basicScaledMPPICCloud);
+
+// Not selected by name: the cloud adds it itself (ScalingCloud)
+namespace Foam
+{
+    defineNamedTemplateTypeNameAndDebug
+    (
+        EscapeAccounting<basicScaledMPPICCloud::kinematicCloudType>,
+        0
+    );
+}
 
 makeMPPICParcelDampingModels(basicScaledMPPICCloud);
 makeMPPICParcelIsotropyModels(basicScaledMPPICCloud);
