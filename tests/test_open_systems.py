@@ -63,17 +63,23 @@ def test_stock_tutorial_with_one_line_equals_stock(tmp_path, name):
 def test_stock_injection_channel_is_an_open_system(tmp_path):
     """OpenFOAM's injectionChannel injects parcels at two inlets and lets
     them leave through patches declared escape. Our guard stopped it in its
-    second step on the mass; now it counts the escaped mass, which must be
-    OpenFOAM's own count for those patches (its parcel-fate line). Two steps:
-    on this install the gas of this tutorial runs away in its second step
-    with either solver (the stock one dies of SIGFPE in its fourth, ours in
-    its third)."""
+    second step on the mass. On this install the gas of this tutorial runs
+    away in that step with either solver (Courant 5.9 at its start, 1e24 at
+    its end; the stock solver dies of SIGFPE in its fourth): ours must stop
+    with the Courant diagnosis, not a signal and not on the mass, and the
+    escaped mass its status line shows must be OpenFOAM's own count for the
+    escape patches (its parcel-fate line)."""
     case, end = stock_tutorial('injectionChannel', str(tmp_path/'ours'),
-                               steps=2)
+                               steps=4)
     add_scaling_none(case)
     rc, out = fc.run(['scaledMPPICFoam'], cwd=case, check=False,
                      log='log.scaledMPPICFoam', timeout=600)
-    assert rc == 0, out[out.find('FOAM FATAL'):][:900]
+    err = out[out.find('FOAM FATAL'):]
+    print(err[:600])
+    assert not any(c in out for c in ('sigFpe', 'printStack'))
+    assert rc != 0
+    assert re.search(r'The run diverged at time 0.0002: the gas Courant'
+                     r' number \S+ exceeds maxCourant 10', err)
     ours = [float(x) for x in re.findall(r'escaped (\S+) kg\)', out)]
     theirs = [float(x) for x in re.findall(
         r'Parcel fate: patch lowerInlet\|upperInlet\|outlet \(number, mass\)'
@@ -166,9 +172,12 @@ def test_required_parcels_wait_for_the_injection(tmp_path):
 def test_stock_cyclone_waits_for_its_injection(tmp_path):
     """OpenFOAM's cyclone (snappyHexMesh, patch injection from SOI 1 s): the
     guard stopped it in its first step for holding no parcels. Now it waits
-    for the injection. Two steps: on this install its gas runs away from
-    the third step in serial with either solver."""
-    case, end = stock_tutorial('cyclone', str(tmp_path/'cyclone'), steps=2)
+    for the injection. On this install its gas runs away in serial with
+    either solver (the stock one dies of SIGFPE a few steps later; ours
+    found a Courant number of 27 after the gas solve of the second step):
+    in 6 steps ours stops with the Courant diagnosis, not a signal, and not
+    for the missing parcels."""
+    case, end = stock_tutorial('cyclone', str(tmp_path/'cyclone'), steps=6)
     geometry = os.path.join(os.environ['FOAM_TUTORIALS'], 'resources',
                             'geometry', 'cyclone.stl.gz')
     os.makedirs(os.path.join(case, 'constant', 'triSurface'), exist_ok=True)
@@ -178,8 +187,11 @@ def test_stock_cyclone_waits_for_its_injection(tmp_path):
     add_scaling_none(case)
     rc, out = fc.run(['scaledMPPICFoam'], cwd=case, check=False,
                      log='log.scaledMPPICFoam', timeout=600)
-    assert rc == 0, out[out.find('FOAM FATAL'):][:900]
-    assert 'holds no parcels' not in out
+    err = out[out.find('FOAM FATAL'):]
+    print(err[:600])
+    assert 'The cloud kinematicCloud holds no parcels' not in out
+    assert not any(c in out for c in ('sigFpe', 'printStack'))
     counts = [int(x) for x in re.findall(
         r'Current number of parcels\s*=\s*(\d+)', out)]
-    assert counts == [0, 0]
+    assert len(counts) >= 2 and set(counts) == {0}
+    assert rc == 0 or re.search(r'the gas Courant number \S+ exceeds', err)

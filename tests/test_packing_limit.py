@@ -11,11 +11,11 @@ import re
 import pytest
 
 import foamcase as fc
+from columns import RHO_P, static_column
 
 CLOUD = 'constant/cloudProperties'
 # HarrisCrighton of the tutorials (paper Eq. 26), and the tutorials' step
 PSOLID, BETA, ALPHA_PACKED = 10.0, 2.0, 0.6
-RHO_P, RHO_G, G = 2500.0, 1.2, 9.81
 COURANT = 0.25
 
 
@@ -46,27 +46,12 @@ def continued_stress(eps, f, slope):
     return f*tau(min(eps, a)) + slope*max(eps - a, 0.0)
 
 
-def static_column(solid_height, f, slope, dz=2e-6):
-    """A column at rest: d(tau_f)/dz = -(rho_p - rho_g) g eps_s, from the
-    surface down until the solids (volume per area) are placed. Returns the
-    height and [(height above the bottom, eps_s)]."""
-    def eps_of(stress):
-        lo, hi = 0.0, 1.0
-        for _ in range(80):
-            mid = 0.5*(lo + hi)
-            if continued_stress(mid, f, slope) < stress:
-                lo = mid
-            else:
-                hi = mid
-        return 0.5*(lo + hi)
-    placed, weight, z, prof = 0.0, 0.0, 0.0, []
-    eps = eps_of(1e-6)
-    while placed < solid_height:
-        weight += (RHO_P - RHO_G)*G*eps*dz
-        eps = eps_of(weight)
-        placed += eps*dz
-        z += dz
-        prof.append((z, eps))
+def continued_column(solid_height, f, slope):
+    """The static balance of the continued stress: the height and
+    [(height above the bottom, eps_s)]."""
+    prof = static_column(solid_height,
+                         lambda e: continued_stress(e, f, slope), 1.0, 2e-6)
+    z = prof[-1][0]
     return z, [(z - d, e) for d, e in prof]
 
 
@@ -102,7 +87,7 @@ def test_settled_column_holds_the_packing_limit(tmp_path, k):
     over single cells resolve a sharp surface more finely than the
     averaging whose gradient moves the parcels, and exceed it there (cell
     sums 0.65 against 0.60 in the bottom rows at k = 20)."""
-    width, depth, height, nx, ny = 0.02, 0.002, 0.1, 4, 20
+    width, height, nx, ny = 0.02, 0.1, 4, 20
     dy = height/ny
     bed0, alpha0 = 0.024, 0.5
     delta_t, end_time = 5e-4, 1.5
@@ -132,7 +117,7 @@ def test_settled_column_holds_the_packing_limit(tmp_path, k):
 
     f = 1.0/k
     slope = RHO_P*(COURANT*(width/nx)/delta_t)**2
-    zbed, prof = static_column(alpha0*bed0, f, slope)
+    zbed, prof = continued_column(alpha0*bed0, f, slope)
     pred_bottom = sum(e for z, e in prof if z < dy)/sum(
         1 for z, e in prof if z < dy)
     pred_centroid = sum(z*e for z, e in prof)/sum(e for z, e in prof)

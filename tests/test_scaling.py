@@ -11,6 +11,7 @@ import pytest
 
 import foamcase as fc
 from test_foundation import compare_runs
+from columns import static_column
 
 CLOUD = 'constant/cloudProperties'
 
@@ -136,33 +137,15 @@ def test_packing_correction_is_one_over_k_per_parcel(tmp_path, packing):
 
 # --------------------------------------------------------- physical check
 PSOLID, BETA, ALPHA_PACKED = 2000.0, 2.0, 0.6
-RHO_P, RHO_G, G = 2500.0, 1.2, 9.81
 
 
 def equilibrium_profile(solid_height, k_m, dz=1e-5):
     """A column at rest: d(p_s/k^m)/dz = -(rho_p - rho_g) g eps_s, with
-    p_s = pSolid eps^beta/(alphaPacked - eps) (Eq. 26); from the bed
-    surface down until the solids (volume per area) are all placed.
-    Returns [(depth below surface, eps_s)], bottom last."""
-    def eps_of(ps):       # invert p_s(eps) = ps by bisection
-        lo, hi = 0.0, ALPHA_PACKED
-        for _ in range(80):
-            mid = 0.5*(lo + hi)
-            if PSOLID*mid**BETA/(ALPHA_PACKED - mid) < ps:
-                lo = mid
-            else:
-                hi = mid
-        return 0.5*(lo + hi)
-    # start with a thin layer at the surface
-    placed, weight, z, prof = 0.0, 0.0, 0.0, []
-    eps = eps_of(1e-6)
-    while placed < solid_height:
-        weight += (RHO_P - RHO_G)*G*eps*dz
-        eps = eps_of(k_m*weight)
-        placed += eps*dz
-        z += dz
-        prof.append((z, eps))
-    return prof
+    p_s = pSolid eps^beta/(alphaPacked - eps) (Eq. 26); [(depth below the
+    surface, eps_s)], bottom last."""
+    return static_column(
+        solid_height,
+        lambda e: PSOLID*e**BETA/(ALPHA_PACKED - e)/k_m, ALPHA_PACKED, dz)
 
 
 def column_profile(case, t, width, depth, nbins):

@@ -27,7 +27,9 @@ Description
       so again within packingTime (simulated seconds: a bed packed too tight
       at the start, or hit by a slug, relaxes within a few hundredths of a
       second; parcels too large for their cells never do);
-    - the gas Courant number stays below maxCourant;
+    - the gas Courant number stays below maxCourant (the solver passes the
+      larger of the step's start and the flux after its gas solve, so that
+      a gas that ran away stops the run before the next tracking);
     - no more than maxMassLoss of the solid mass vanishes: the cloud's mass
       is compared with what its injection models added, less what left
       through the patches its patch interaction declares an escape
@@ -41,8 +43,9 @@ Description
     fill phi_1 = n_p V_p/V_cell of the fullest parcel and its size k d_p,
     k = n_p^(1/3), against the cell), and exits with FOAM FATAL ERROR.
 
-    A line "divergenceGuard: ..." with the current and largest values is
-    logged at every write time.
+    A line "divergenceGuard: ..." with the current and largest values (and
+    the mass escaped through escape patches) is logged at every write time
+    and before a failure.
 
     The default tolerance depends on the packing model, measured on
     healthy runs: with stressGradient (its stress continued where the

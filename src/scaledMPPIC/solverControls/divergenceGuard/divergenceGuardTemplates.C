@@ -235,19 +235,8 @@ void Foam::divergenceGuard::check
         );
     }
 
-    // The gas Courant number (of this step's start)
+    // Every figure first, so that the status line can show them all
     CoMaxSeen_ = max(CoMaxSeen_, CoNum);
-    if (CoNum > maxCourant_)
-    {
-        OStringStream os;
-        os  << "the gas Courant number " << CoNum << " exceeds maxCourant "
-            << maxCourant_;
-        fail
-        (
-            os.str(),
-            "The gas velocity ran away: reduce deltaT, or " + parcelFill(cloud)
-        );
-    }
 
     // Over-packing, smoothed over each cell and its neighbours
     const tmp<scalarField> ts(smoothed(theta));
@@ -266,7 +255,47 @@ void Foam::divergenceGuard::check
     {
         overPackedSince_ = now - mesh_.time().deltaTValue();
     }
-    if (overPackedSince_ >= 0 && now - overPackedSince_ > packingTime_)
+    const bool overPacked =
+        overPackedSince_ >= 0 && now - overPackedSince_ > packingTime_;
+
+    // Solid mass that vanished: the cloud against what the injections
+    // added less what left through escape patches
+    const scalar injected = massInjected(cloud);
+    const scalar escaped = returnReduce(cloud.escapedMass(), sumOp<scalar>());
+    if (!massBaseSet_)
+    {
+        massBase_ = mass - injected + escaped;
+        massBaseSet_ = true;
+    }
+    const scalar expected = massBase_ + injected - escaped;
+    massMax_ = max(massMax_, max(mass, expected));
+    const scalar lost = expected - mass;
+    const bool massLost = massMax_ > 0 && lost > maxMassLoss_*massMax_;
+
+    if (mesh_.time().writeTime() || CoNum > maxCourant_ || overPacked
+     || massLost)
+    {
+        Info<< "divergenceGuard: smoothed eps_s max " << sMax
+            << " (largest so far " << alphaMaxSeen_ << "), gas Courant number"
+            << " largest so far " << CoMaxSeen_ << "; solid mass "
+            << mass << " kg (" << 100*mass/max(massMax_, VSMALL)
+            << "% of the most held; escaped " << escaped << " kg)" << nl
+            << endl;
+    }
+
+    if (CoNum > maxCourant_)
+    {
+        OStringStream os;
+        os  << "the gas Courant number " << CoNum << " exceeds maxCourant "
+            << maxCourant_;
+        fail
+        (
+            os.str(),
+            "The gas velocity ran away: reduce deltaT, or " + parcelFill(cloud)
+        );
+    }
+
+    if (overPacked)
     {
         const bool here = (celli >= 0 && sLocal == sMax);
         vector centre = here ? mesh_.C()[celli] : vector::uniform(-GREAT);
@@ -287,19 +316,7 @@ void Foam::divergenceGuard::check
         );
     }
 
-    // Solid mass that vanished: the cloud against what the injections
-    // added less what left through escape patches
-    const scalar injected = massInjected(cloud);
-    const scalar escaped = returnReduce(cloud.escapedMass(), sumOp<scalar>());
-    if (!massBaseSet_)
-    {
-        massBase_ = mass - injected + escaped;
-        massBaseSet_ = true;
-    }
-    const scalar expected = massBase_ + injected - escaped;
-    massMax_ = max(massMax_, max(mass, expected));
-    const scalar lost = expected - mass;
-    if (massMax_ > 0 && lost > maxMassLoss_*massMax_)
+    if (massLost)
     {
         OStringStream os;
         os  << "the solid mass " << mass << " kg is " << lost << " kg ("
@@ -317,16 +334,6 @@ void Foam::divergenceGuard::check
             " were lost in the tracking. Declare open boundaries escape"
             " (localInteraction) or make them rebound."
         );
-    }
-
-    if (mesh_.time().writeTime())
-    {
-        Info<< "divergenceGuard: smoothed eps_s max " << sMax
-            << " (largest so far " << alphaMaxSeen_ << "), gas Courant number"
-            << " largest so far " << CoMaxSeen_ << "; solid mass "
-            << mass << " kg (" << 100*mass/max(massMax_, VSMALL)
-            << "% of the most held; escaped " << escaped << " kg)" << nl
-            << endl;
     }
 }
 

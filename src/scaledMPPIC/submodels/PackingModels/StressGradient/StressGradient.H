@@ -57,8 +57,9 @@ Description
     smaller deltaT moves alpha*_f towards alphaPacked (Eq. 26 itself as
     deltaT -> 0). Below alpha*_f the factor 1/k^m is exactly the paper's.
     (The previous form continued tau linearly above a fixed alphaLinear and
-    then divided by k: at k = 10 a dense cell needed eps_s ~ 0.75 before it
-    pushed back as Eq. 26 does at 0.6, and bubbling beds over-packed.)
+    then divided by k, so that its slope, and the stress of a dense cell,
+    fell with k: a settled 2 cm column at k = 20 reached eps_s 0.72 and was
+    still compacting, and bubbling bed 2 over-packed to 0.96 at k = 20.)
 
     h is the smallest cell size of the mesh in its solved directions, rho_p
     the smallest parcel density, and alpha*_f is found from the stress
