@@ -186,16 +186,8 @@ int main(int argc, char *argv[])
         // that ran away in it stops the run before the next step's tracking
         // (OpenFOAM's injectionChannel, on this install: Courant 5.9 at the
         // start of its second step, 1e24 at its end, then SIGFPE)
-        scalar CoNow = 0;
-        if (mesh.nInternalFaces())
-        {
-            CoNow =
-                0.5*gMax
-                (
-                    fvc::surfaceSum(mag(phic))().primitiveField()
-                   /mesh.V().field()
-                )*runTime.deltaTValue();
-        }
+        scalar meanCoNow = 0;
+        const scalar CoNow = gasCourant(meanCoNow);
         guard.check(kinematicCloud, theta(), Uc, p, max(CoNum, CoNow));
 
         writes.start();
