@@ -92,22 +92,33 @@ def read_corrections(path):
     return rows
 
 
-@pytest.mark.parametrize('packing', ['explicit', 'stressGradient'])
-def test_packing_correction_is_one_over_k_per_parcel(tmp_path, packing):
+# twenty distinct n_p: more than stressGradient keeps exactly (16), so that
+# its factors share logarithmic bins
+TWENTY = [round(500*8**(i/19.0)) for i in range(20)]
+
+
+@pytest.mark.parametrize('packing,nps', [
+    ('explicit', [500, 2000, 4000]),
+    ('stressGradient', [500, 2000, 4000]),
+    ('stressGradient', TWENTY)], ids=['explicit', 'stressGradient',
+                                      'stressGradient-binned'])
+def test_packing_correction_is_one_over_k_per_parcel(tmp_path, packing, nps):
     """Each parcel's packing correction (explicit: before limiting) under
     similarity is 1/k of that under none, k from its own n_p; power with
     m = 1 is similarity. stressGradient continues the stress above a
     continuation point that depends on k and the step (0.597 for k = 1 at
     2e-4 s on 10 mm cells), so its 1/k is exact where the nodes a parcel's
     correction comes from lie below that point in all three runs: those
-    parcels are compared (the tool writes both figures)."""
+    parcels are compared (the tool writes both figures). With twenty
+    distinct n_p the factors share 16 bins (the log says so), the 1/k stays
+    exact, and the parcels of one bin share its continuation point."""
     case = fc.make_bed(str(tmp_path/'bed'), end_time=0.02, alpha_s=0.45,
                        cloud={'subModels/scalingModel': 'none',
                               'subModels/packingModel': packing})
     t = run_solver(case)
     # parcels of three n_p in one cloud
     set_cloud_nparticle(os.path.join(case, t, 'lagrangian', 'kinematicCloud',
-                                     'nParticle'), [500, 2000, 4000])
+                                     'nParticle'), nps)
     out = {}
     for model in ('none', 'similarity', 'power'):
         fc.foam_set(case, CLOUD, 'subModels/scalingModel', model)
@@ -119,10 +130,19 @@ def test_packing_correction_is_one_over_k_per_parcel(tmp_path, packing):
     assert none.keys() == sim.keys() == power.keys()
     corrected = [i for i in none if any(none[i][1])
                  and all(o[i][2] for o in out.values())]
-    nps = sorted(set(none[i][0] for i in corrected))
+    seen = sorted(set(none[i][0] for i in corrected))
     print('%d parcels, %d corrected, n_p of corrected parcels %s'
-          % (len(none), len(corrected), nps))
-    assert len(corrected) > 50 and nps == [500.0, 2000.0, 4000.0]
+          % (len(none), len(corrected), seen))
+    assert len(corrected) > 50 and seen == sorted(float(x) for x in nps)
+    if len(nps) > 16:
+        log = open(os.path.join(case, 'log.test.similarity')).read()
+        stars = set(float(line.split()[6]) for line in open(os.path.join(
+            case, 'postProcessing', 'packingCorrection', t,
+            'similarity.dat')))
+        print('continuation points of the similarity parcels: %d distinct'
+              % len(stars))
+        assert "(bin's largest)" in log
+        assert 1 < len(stars) <= 16
     worst = 0.0
     for i in corrected:
         npi, dn, _ = none[i]
