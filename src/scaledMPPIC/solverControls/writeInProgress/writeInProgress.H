@@ -40,7 +40,9 @@ Usage
     {
         writes.done();          // the last write is complete
         ...
-        writes.start();         // if this is a write time
+        ++runTime;
+        writes.start();         // if this is a write time: the cloud
+        ...                     // writes into its folder during evolve
         runTime.write();
     }
     writes.done();
