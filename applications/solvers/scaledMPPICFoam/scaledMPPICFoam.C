@@ -121,10 +121,6 @@ int main(int argc, char *argv[])
 
         ++runTime;
 
-        // A write time's folder is in progress from here: the cloud writes
-        // its output properties into it during evolve, before the fields
-        writes.start();
-
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
         gasTransport.correct();
@@ -194,6 +190,7 @@ int main(int argc, char *argv[])
         const scalar CoNow = gasCourant(meanCoNow);
         guard.check(kinematicCloud, theta(), Uc, p, max(CoNum, CoNow));
 
+        writes.start();
         runTime.write();
 
         #include "progress.H"

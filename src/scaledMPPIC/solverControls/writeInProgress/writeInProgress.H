@@ -40,9 +40,7 @@ Usage
     {
         writes.done();          // the last write is complete
         ...
-        ++runTime;
-        writes.start();         // if this is a write time: the cloud
-        ...                     // writes into its folder during evolve
+        writes.start();         // if this is a write time
         runTime.write();
     }
     writes.done();
