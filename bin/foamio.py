@@ -136,3 +136,78 @@ def time_dirs(case, t0=None, t1=None):
         if (t0 is None or t >= t0 - 1e-9) and (t1 is None or t <= t1 + 1e-9):
             out.append((t, name))
     return [n for _, n in sorted(out)]
+
+
+# ------------------------------------------------- postProcessing/ output
+def _start_folders(case, name):
+    """The start-time folders of function object <name>, oldest first."""
+    base = os.path.join(case, 'postProcessing', name)
+    if not os.path.isdir(base):
+        return []
+    starts = []
+    for d in os.listdir(base):
+        try:
+            starts.append((float(d), d))
+        except ValueError:
+            continue
+    return [os.path.join(base, d) for _, d in sorted(starts)]
+
+
+def read_dat_parts(case, name):
+    """The tables a function object (OpenFOAM's writeFile) wrote under
+    postProcessing/<name>/<startTime>/*.dat, one per run part (a restart
+    starts a folder of its own; a second start from the same time writes
+    <file>_<time>.dat beside the first), oldest first: a list of dicts
+    {column: list of floats}, with the column names of the last header
+    comment line."""
+    parts = []
+    for folder in _start_folders(case, name):
+        files = sorted((f for f in os.listdir(folder) if f.endswith('.dat')),
+                       key=lambda f: os.path.getmtime(os.path.join(folder, f)))
+        for f in files:
+            names, rows = None, []
+            for line in open(os.path.join(folder, f)):
+                if line.startswith('#'):
+                    names = line[1:].split()
+                elif line.strip():
+                    rows.append([float(x) for x in line.split()])
+            if names is None:
+                continue
+            cols = {k: [r[i] for r in rows] for i, k in enumerate(names)}
+            parts.append(cols)
+    return parts
+
+
+def read_dat(case, name):
+    """The rows of all run parts of read_dat_parts joined into one table,
+    a later part replacing the rows from its start time on."""
+    out = None
+    for part in read_dat_parts(case, name):
+        if out is None:
+            out = {k: list(v) for k, v in part.items()}
+            continue
+        t0 = part['Time'][0] if part['Time'] else float('inf')
+        keep = [i for i, t in enumerate(out['Time']) if t < t0 - 1e-12]
+        out = {k: [out[k][i] for i in keep] + part.get(k, [])
+               for k in out}
+    return out or {}
+
+
+def read_verdict(case, name='divergenceGuard'):
+    """The verdict the divergence guard wrote for the last run part
+    (postProcessing/<name>/<startTime>/verdict), as a dict of strings, or
+    None if that part left none (killed or crashed)."""
+    folders = _start_folders(case, name)
+    if not folders:
+        return None
+    path = os.path.join(folders[-1], 'verdict')
+    if not os.path.exists(path):
+        return None
+    text = _strip_comments(open(path).read())
+    out = {}
+    for m in re.finditer(r'(\w+)\s+("(?:[^"\\]|\\.)*"|[^;]*);', text):
+        value = m.group(2).strip()
+        if value.startswith('"'):
+            value = value[1:-1].replace('\\"', '"')
+        out[m.group(1)] = value
+    return out

@@ -14,7 +14,8 @@ import time
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(
     os.path.abspath(__file__))), 'bin'))
 from foamio import (read_internal, read_cloud_field, read_positions,  # noqa
-                    flat, max_rel_diff, time_dirs)
+                    flat, max_rel_diff, time_dirs,
+                    read_dat, read_verdict)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TUTORIALS = os.path.join(ROOT, 'tutorials')
@@ -62,6 +63,21 @@ def signal_when(cmd, cwd, log, ready, sig, timeout=600, end_timeout=300):
 def foam_set(case, dict_path, entry, value):
     run(['foamDictionary', '-entry', entry, '-set', str(value), dict_path],
         cwd=case)
+
+
+def add_function(case, name, type_name, entries=''):
+    """Add one of our function objects (libscaledMPPICFunctionObjects) to
+    the functions of system/controlDict, first among them."""
+    path = os.path.join(case, 'system', 'controlDict')
+    text = open(path).read()
+    body = ('%s { type %s; libs ("libscaledMPPICFunctionObjects.so"); %s }'
+            % (name, type_name, entries))
+    m = re.search(r'^functions\s*\{', text, re.M)
+    if m:
+        text = text[:m.end()] + '\n    ' + body + '\n' + text[m.end():]
+    else:
+        text += '\nfunctions\n{\n    %s\n}\n' % body
+    open(path, 'w').write(text)
 
 
 def foam_remove(case, dict_path, entry):

@@ -44,6 +44,11 @@ def add_scaling_none(case):
             'none', STOCK_CLOUD], cwd=case)
 
 
+def add_guard(case):
+    """Our divergence guard, as a function object of the case."""
+    fc.add_function(case, 'divergenceGuard', 'divergenceGuard')
+
+
 @pytest.mark.parametrize('name', ['column', 'Goldschmidt'])
 def test_stock_tutorial_with_one_line_equals_stock(tmp_path, name):
     """OpenFOAM's closed MPPIC tutorials, 20 steps: /usr/bin/MPPICFoam and
@@ -72,6 +77,7 @@ def test_stock_injection_channel_is_an_open_system(tmp_path):
     case, end = stock_tutorial('injectionChannel', str(tmp_path/'ours'),
                                steps=4)
     add_scaling_none(case)
+    add_guard(case)
     rc, out = fc.run(['scaledMPPICFoam'], cwd=case, check=False,
                      log='log.scaledMPPICFoam', timeout=600)
     err = out[out.find('FOAM FATAL'):]
@@ -80,7 +86,7 @@ def test_stock_injection_channel_is_an_open_system(tmp_path):
     assert rc != 0
     assert re.search(r'The run diverged at time 0.0002: the gas Courant'
                      r' number \S+ exceeds maxCourant 10', err)
-    ours = [float(x) for x in re.findall(r'escaped (\S+) kg\)', out)]
+    ours = fc.read_dat(case, 'divergenceGuard')['escapedMass']
     theirs = [float(x) for x in re.findall(
         r'Parcel fate: patch lowerInlet\|upperInlet\|outlet \(number, mass\)'
         r'\s*- escape\s*=\s*\d+,\s*(\S+)', out)]
@@ -101,13 +107,12 @@ def test_escape_patches_are_not_a_loss(tmp_path):
                       'walls { type escape; }', open(path).read())
     assert n == 1
     open(path, 'w').write(text)
-    fc.foam_set(case, CONTROL, 'divergenceGuard', '{ maxMassLoss 0.005; }')
+    fc.foam_set(case, CONTROL, 'functions/divergenceGuard/maxMassLoss', 0.005)
     rc, out = fc.run(['scaledMPPICFoam'], cwd=case, check=False, timeout=300)
     assert rc == 0, out[out.find('FOAM FATAL'):][:900]
-    # the guard's line at each write: the mass held and what escaped
-    rows = [(float(m), float(e)) for m, e in re.findall(
-        r'solid mass (\S+) kg \(\S+% of the most held; escaped (\S+) kg\)',
-        out)]
+    # the guard's row at each write: the mass held and what escaped
+    guard = fc.read_dat(case, 'divergenceGuard')
+    rows = list(zip(guard['mass'], guard['escapedMass']))
     n1, m1 = fc.cloud_mass(os.path.join(case, '0.2'))
     print('held and escaped at the writes (kg): %s; parcels left %d' % (rows,
                                                                        n1))
@@ -131,7 +136,7 @@ def test_mass_removed_at_an_undeclared_patch_is_a_loss(tmp_path):
     fc.run(['foamDictionary', '-entry',
             'subModels/standardWallInteractionCoeffs', '-set',
             '{ type rebound; e 1; mu 0; }', CLOUD], cwd=case)
-    fc.foam_set(case, CONTROL, 'divergenceGuard', '{ maxMassLoss 0.005; }')
+    fc.foam_set(case, CONTROL, 'functions/divergenceGuard/maxMassLoss', 0.005)
     rc, out = fc.run(['scaledMPPICFoam'], cwd=case, check=False, timeout=300)
     err = out[out.find('FOAM FATAL'):]
     print(err[:1200])
@@ -185,6 +190,7 @@ def test_stock_cyclone_waits_for_its_injection(tmp_path):
     fc.run(['snappyHexMesh', '-overwrite'], cwd=case, log='log.snappyHexMesh',
            timeout=600)
     add_scaling_none(case)
+    add_guard(case)
     rc, out = fc.run(['scaledMPPICFoam'], cwd=case, check=False,
                      log='log.scaledMPPICFoam', timeout=600)
     err = out[out.find('FOAM FATAL'):]

@@ -178,9 +178,8 @@ def test_half_cell_parcels_pack_no_more_under_similarity(tmp_path):
         rc, out = fc.run(['scaledMPPICFoam'], cwd=case,
                          log='log.scaledMPPICFoam', check=False)
         assert rc == 0 and 'The run diverged' not in out, out[-2000:]
-        # the guard's smoothed eps_s at each written time (its log line)
-        now = [float(x) for x in re.findall(
-            r'divergenceGuard: smoothed eps_s max (\S+)', out)]
+        # the guard's smoothed eps_s at each written time
+        now = fc.read_dat(case, 'divergenceGuard')['epsSmoothedMax']
         assert len(now) == 10, now
         alpha = fc.read_internal(os.path.join(case, '1', 'alpha.airMean'))
         mean = [[1 - alpha[j*nx + i] for i in range(nx)] for j in range(ny)]

@@ -156,10 +156,15 @@ BROKEN = {
         rename_inlet_patch,
         ['scaledMPPICFoam'], ['distributor']),
     'guard-negative-courant': (
-        lambda c: fc.foam_set(c, CONTROL, 'divergenceGuard',
-                              '{ maxCourant -1; }'),
+        lambda c: fc.foam_set(c, CONTROL, 'functions/divergenceGuard/maxCourant',
+                              -1),
         ['scaledMPPICFoam'], ['maxCourant -1', 'divergenceGuard',
                               'controlDict']),
+    'guard-old-top-level-dictionary': (
+        lambda c: fc.run(['foamDictionary', '-entry', 'divergenceGuard',
+                          '-add', '{ maxCourant 5; }', CONTROL], cwd=c),
+        ['scaledMPPICFoam'], ['no longer read', 'functions', 'divergenceGuard',
+                              'libscaledMPPICFunctionObjects']),
 }
 
 
@@ -230,14 +235,22 @@ def test_guard_thresholds_come_from_the_dictionary(base, tmp_path):
     stops when maxCourant is set below its Courant number."""
     case = copy_case(base, tmp_path/'co')
     fc.run(['scaledMPPICFoam'], cwd=case, log='log.ok')
+    assert fc.read_verdict(case)['outcome'] == 'ok'
     shutil.rmtree(os.path.join(case, '0.002'), ignore_errors=True)
-    fc.foam_set(case, CONTROL, 'divergenceGuard', '{ maxCourant 1e-4; }')
+    shutil.rmtree(os.path.join(case, 'postProcessing'))
+    fc.foam_set(case, CONTROL, 'functions/divergenceGuard/maxCourant', 1e-4)
     rc, out = fc.run(['scaledMPPICFoam'], cwd=case, check=False, timeout=120)
     err = out[out.find('FOAM FATAL'):]
     print(err[:900])
     assert rc != 0
     assert re.search(r'the gas Courant number \S+ exceeds maxCourant 0.0001',
                      err)
+    verdict = fc.read_verdict(case)
+    print(verdict)
+    assert verdict['outcome'] == 'failed' and verdict['check'] == 'Courant'
+    assert 'exceeds maxCourant 0.0001' in verdict['message']
+    assert abs(float(verdict['time']) - float(re.search(
+        r'The run diverged at time (\S+):', err).group(1))) < 1e-12
 
 
 # The mass check's tests are with the open systems (test_open_systems.py):

@@ -96,4 +96,4 @@ def test_unknown_solids_fraction_is_rejected(tmp_path):
     assert 'FOAM FATAL IO ERROR' in log
     assert 'Unknown solidsFraction smooth' in log
     assert 'cell' in log and 'dual' in log
-    assert 'cloudProperties' in log
+    assert 'kinematicCloudProperties' in log    # the dictionary's file

@@ -34,7 +34,7 @@ import numpy as np
 import bedstats
 import deviation as dv
 from foamio import (read_internal, grid_indices, case_setting, time_dirs,
-                    dict_number)
+                    dict_number, read_dat_parts, read_verdict)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SOLVER = 'scaledMPPICFoam'
@@ -117,11 +117,14 @@ class Run:
 
     def _written(self):
         """The latest written time of the case (of processor0 in parallel)
-        and whether a write is still in progress (the solver's flag)."""
+        and whether a write is still in progress (the solver's flag). A time
+        counts once it holds a field file: the cloud writes its uniform/
+        folder during the step, before the solver flags the write."""
         dirs = [self.case] + [os.path.join(self.case, d)
                               for d in os.listdir(self.case)
                               if d.startswith('processor')]
-        times = [float(t) for d in dirs for t in time_dirs(d)]
+        times = [float(t) for d in dirs for t in time_dirs(d)
+                 if any(e.is_file() for e in os.scandir(os.path.join(d, t)))]
         busy = any(os.path.exists(os.path.join(d, WRITE_FLAG)) for d in dirs)
         return max(times, default=0.0), busy
 
@@ -219,10 +222,9 @@ class Run:
 
     # ---------------------------------------------------------- measuring
     def measure(self, rc):
-        log = ''
-        path = os.path.join(self.case, 'log.' + SOLVER)
-        if os.path.exists(path):
-            log = open(path, errors='replace').read()
+        """What the run measured, from what its function objects wrote
+        (postProcessing/divergenceGuard: the verdict; bedMonitor: parcels,
+        wall time, steps) and its time folders."""
         times = [t for t in time_dirs(self.case) if float(t) > 0]
         last = float(times[-1]) if times else 0.0
         res = dict(bed=self.bed, variant=self.variant, grid=self.grid,
@@ -230,28 +232,27 @@ class Run:
                    end_time=self.end_time, stats_from=self.stats_from,
                    delta_t=self.delta_t, last_time=last,
                    role='sweep' if self.want_profiles else 'stability')
-        m = re.search(r'The run diverged at time (\S+): ([^\n]*)', log)
-        if m:
-            res.update(outcome='failed', fail_time=float(m.group(1)),
-                       reason=m.group(2).strip().rstrip('.'))
-        elif rc == 0 and re.search(r'^End\s*$', log, re.M) \
+        verdict = read_verdict(self.case) or {}
+        if verdict.get('outcome') == 'failed':
+            res.update(outcome='failed', fail_time=float(verdict['time']),
+                       reason=verdict.get('message', '').rstrip('.'))
+        elif rc == 0 and verdict.get('outcome') == 'ok' \
                 and abs(last - self.end_time) < 1e-9:
             res.update(outcome='ok', fail_time=None, reason='')
         else:
             res.update(outcome='crashed', fail_time=last,
                        reason='exit code %d' % rc)
-        parcels = re.findall(r'^Progress: .*? parcels (\d+)', log, re.M)
-        res['parcels'] = int(parcels[0]) if parcels else 0
-        # the solver's wall time: the last progress figure of each part
-        res['wall_s'] = float(sum(
-            float(w[-1]) for w in (re.findall(r'^Progress: .*? wall (\d+) s',
-                                              part, re.M)
-                                   for part in log.split(CONTINUED)) if w))
+        # each run part (a continued run starts one) has its own table
+        parts = [p for p in read_dat_parts(self.case, 'bedMonitor')
+                 if p.get('Time')]
+        res['parcels'] = int(parts[0]['parcels'][0]) if parts else 0
+        # the solver's wall time: the last figure of each part
+        res['wall_s'] = float(sum(p['wallTime'][-1] for p in parts))
         simulated = (res['fail_time'] if res['outcome'] != 'ok'
                      else self.end_time) or 0.0
         res['wall_per_simulated_s'] = (res['wall_s']/simulated
                                        if simulated > 0 else None)
-        res['steps'] = len(re.findall(r'^Time = ', log, re.M))
+        res['steps'] = sum(len(p['Time']) for p in parts)
         if res['outcome'] == 'ok':
             lost = solids_above(self.case, self.snapshots(), LOST_HEIGHT)
             res['solids_above'] = lost

@@ -15,31 +15,13 @@ License
 
 Description
     The Courant number of the gas face flux phic (not of the interstitial
-    velocity, as MPPICFoam). Sets CoNum for setDeltaT.H, and gasCourant for
-    the same figure later in the step.
+    velocity, as MPPICFoam): CoNum for setDeltaT.H, the figure the
+    function objects report (gasCourantNumber).
 
 \*---------------------------------------------------------------------------*/
 
-// The largest and the mean Courant number of phic as it is now (the solver
-// asks again after the gas solve, for the divergence guard)
-auto gasCourant = [&](scalar& meanCo)
-{
-    meanCo = 0;
-    if (!mesh.nInternalFaces())
-    {
-        return scalar(0);
-    }
-    const scalarField sumPhi
-    (
-        fvc::surfaceSum(mag(phic))().primitiveField()
-    );
-    meanCo =
-        0.5*(gSum(sumPhi)/gSum(mesh.V().field()))*runTime.deltaTValue();
-    return 0.5*gMax(sumPhi/mesh.V().field())*runTime.deltaTValue();
-};
-
 scalar meanCoNum = 0.0;
-scalar CoNum = gasCourant(meanCoNum);
+const scalar CoNum = gasCourantNumber(phic, meanCoNum);
 
 Info<< "Courant Number mean: " << meanCoNum
     << " max: " << CoNum << endl;

@@ -30,10 +30,14 @@ Description
 
     The gas is laminar unless constant/turbulenceProperties says otherwise.
 
-    After each step a divergence guard checks the state (system/controlDict
-    divergenceGuard: finite fields, packing, Courant number, solid mass) and
-    stops a diverging run with a message. A time folder that a killed run
-    left half-written is moved aside before the next run reads its times.
+    Beyond MPPICFoam: the gas sees the solids fraction of the cloud's
+    solidsFraction model; a restart keeps the gas fraction of the parcels
+    it reads as the old-time value of its first step; a time folder that a
+    killed run left half-written is moved aside before the next run reads
+    its times (writeInProgress: the flag must be set before the fields are
+    written, where no function object is called). Run control and
+    diagnostics are function objects (libscaledMPPICFunctionObjects:
+    divergenceGuard, bedMonitor) under functions in system/controlDict.
 
 Usage
     scaledMPPICFoam [-cloud name] [-parallel]
@@ -45,8 +49,7 @@ Usage
 #include "PhaseIncompressibleTurbulenceModel.H"
 #include "pimpleControl.H"
 #include "basicScaledMPPICCloud.H"
-#include "clockTime.H"
-#include "divergenceGuard.H"
+#include "gasCourantNumber.H"
 #include "writeInProgress.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -81,21 +84,19 @@ int main(int argc, char *argv[])
     #include "createFields.H"
     #include "initContinuityErrs.H"
 
-    clockTime runClock;
-    const scalar startTime = runTime.value();
-    scalar endTime = runTime.endTime().value();     // see progress.H
+    // The guard was a controlDict entry of the solver; it is a function
+    // object now
+    if (runTime.controlDict().isDict("divergenceGuard"))
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "The divergenceGuard dictionary at the top of "
+            << runTime.controlDict().name() << " is no longer read: make"
+            << " it a function object, functions { divergenceGuard { type"
+            << " divergenceGuard; libs (\"libscaledMPPICFunctionObjects.so\");"
+            << " <its entries> } }" << exit(FatalIOError);
+    }
 
-    // For the bed height of the progress line
-    const vector up(-g.value()/max(mag(g.value()), VSMALL));
-    const scalar meshBottom = gMin(mesh.points() & up);
-
-    // The parcel scaling is reported once there are parcels (the initial
-    // bed is injected in the first step)
-    bool scalingReported = false;
-
-    // Stops a diverging run with a message (system/controlDict
-    // divergenceGuard); marks the writes in progress
-    divergenceGuard guard(mesh, kinematicCloud);
+    // Marks the writes in progress
     writeInProgress writes(runTime);
 
     // On a restart the cloud holds parcels already: keep the gas volume
@@ -129,19 +130,8 @@ int main(int argc, char *argv[])
         Info<< "Evolving " << kinematicCloud.name() << endl;
         kinematicCloud.evolve();
 
-        if
-        (
-            !scalingReported
-         && returnReduce(kinematicCloud.size(), sumOp<label>()) > 0
-        )
-        {
-            kinematicCloud.scalingModel().report();
-            scalingReported = true;
-        }
-
         // The gas volume fraction, bounded by the packing limit
-        const tmp<volScalarField> theta(kinematicCloud.solidsFraction());
-        alphac = max(1.0 - theta(), alphacMin);
+        alphac = max(1.0 - kinematicCloud.solidsFraction(), alphacMin);
         alphac.correctBoundaryConditions();
         alphacf = fvc::interpolate(alphac);
         alphaPhic = alphacf*phic;
@@ -182,18 +172,10 @@ int main(int argc, char *argv[])
             }
         }
 
-        // The gas Courant number after this step's gas solve too: a flux
-        // that ran away in it stops the run before the next step's tracking
-        // (OpenFOAM's injectionChannel, on this install: Courant 5.9 at the
-        // start of its second step, 1e24 at its end, then SIGFPE)
-        scalar meanCoNow = 0;
-        const scalar CoNow = gasCourant(meanCoNow);
-        guard.check(kinematicCloud, theta(), Uc, p, max(CoNum, CoNow));
-
         writes.start();
         runTime.write();
 
-        #include "progress.H"
+        runTime.printExecutionTime(Info);
     }
 
     writes.done();

@@ -27,8 +27,8 @@ Description
     The bed fills the mesh's width and depth from its bottom up to bedHeight
     at solids volume fraction alphaS. The number of particles per parcel
     n_p (nParticle) and the particle diameter d_p (the fixedValue
-    sizeDistribution) are read from that injection model in
-    constant/cloudProperties, so that they are set in one place:
+    sizeDistribution) are read from that injection model in the cloud's
+    constant/<cloud>Properties, so that they are set in one place:
 
         parcels = alphaS V_bed / (n_p pi d_p^3/6)
 
@@ -46,7 +46,7 @@ Usage
 
     system/packedBedDict:
     \verbatim
-    cloud           kinematicCloud;     // reads constant/cloudProperties
+    cloud           kinematicCloud;     // reads constant/<cloud>Properties
     injectionModel  initialBed;         // its manualInjection model
     bedHeight       0.5;                // m, from the bottom of the mesh
     alphaS          0.55;               // solids volume fraction
@@ -92,13 +92,14 @@ int main(int argc, char *argv[])
     const scalar alphaS = bedDict.get<scalar>("alphaS");
     const label seed = bedDict.getOrDefault<label>("seed", 1);
     const word injectorName(bedDict.get<word>("injectionModel"));
+    const word cloudName(bedDict.get<word>("cloud"));
 
     // The injection model that reads the positions: n_p, d_p, file name
     const IOdictionary cloudDict
     (
         IOobject
         (
-            "cloudProperties",
+            cloudName + "Properties",
             runTime.constant(),
             mesh,
             IOobject::MUST_READ

@@ -108,6 +108,16 @@ void Foam::writeInProgress::recover(const argList& args)
 }
 
 
+void Foam::writeInProgress::written(const Time& runTime)
+{
+    const fileName flag(runTime.path()/flagName);
+    if (isFile(flag))
+    {
+        rm(flag);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::writeInProgress::start()

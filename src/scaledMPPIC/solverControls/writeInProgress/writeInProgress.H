@@ -93,6 +93,10 @@ public:
         //  before the Time is constructed; collective in parallel)
         static void recover(const argList& args);
 
+        //- Remove the flag of the run: its current time is written whole
+        //  (by a function object that wrote the state and stops the run)
+        static void written(const Time& runTime);
+
 
     // Member Functions
 

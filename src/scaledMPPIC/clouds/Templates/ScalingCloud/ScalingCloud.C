@@ -17,7 +17,8 @@ License
 
 #include "ScalingCloud.H"
 #include "EscapeAccounting.H"
-#include "dualDeposition.H"
+#include "CellSolidsFraction.H"
+#include "DualSolidsFraction.H"
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -31,7 +32,7 @@ void Foam::ScalingCloud<CloudType>::checkProperties() const
     {
         FatalIOErrorInFunction(props)
             << "rho0 " << rho0 << ": the particle density must be positive"
-            << " (constantProperties in constant/cloudProperties)"
+            << " (" << props.name() << ")"
             << exit(FatalIOError);
     }
     const scalar alphaMax = props.getOrDefault<scalar>("alphaMax", 0.9);
@@ -59,29 +60,11 @@ void Foam::ScalingCloud<CloudType>::checkProperties() const
                 FatalIOErrorInFunction(e.dict())
                     << "nParticle " << np << " of injection model "
                     << e.keyword() << ": a parcel must carry a positive"
-                    << " number of particles (in constant/cloudProperties)"
+                    << " number of particles"
                     << exit(FatalIOError);
             }
         }
     }
-}
-
-
-template<class CloudType>
-bool Foam::ScalingCloud<CloudType>::readSolidsFraction() const
-{
-    const dictionary& dict = this->solution().dict();
-    const word method(dict.getOrDefault<word>("solidsFraction", "cell"));
-    if (method != "cell" && method != "dual")
-    {
-        FatalIOErrorInFunction(dict)
-            << "Unknown solidsFraction " << method << " in the solution"
-            << " dictionary of the cloud (constant/cloudProperties)."
-            << " Valid: cell (each parcel in the cell holding it, as"
-            << " OpenFOAM), dual (deposited through the dual mesh)"
-            << exit(FatalIOError);
-    }
-    return method == "dual";
 }
 
 
@@ -107,7 +90,12 @@ Foam::ScalingCloud<CloudType>::ScalingCloud
             *this
         )
     ),
-    dualSolidsFraction_(readSolidsFraction())
+    solidsFractionModel_
+    (
+        SolidsFractionModel<ScalingCloud<CloudType>>::New(*this)
+    ),
+    solidsFraction_(nullptr),
+    scalingReported_(false)
 {
     checkProperties();
 
@@ -125,7 +113,12 @@ Foam::ScalingCloud<CloudType>::ScalingCloud
 :
     CloudType(c, name),
     scalingModel_(c.scalingModel_->clone()),
-    dualSolidsFraction_(c.dualSolidsFraction_)
+    solidsFractionModel_
+    (
+        SolidsFractionModel<ScalingCloud<CloudType>>::New(*this)
+    ),
+    solidsFraction_(nullptr),
+    scalingReported_(true)
 {}
 
 
@@ -139,7 +132,9 @@ Foam::ScalingCloud<CloudType>::ScalingCloud
 :
     CloudType(mesh, name, c),
     scalingModel_(nullptr),
-    dualSolidsFraction_(c.dualSolidsFraction_)
+    solidsFractionModel_(nullptr),
+    solidsFraction_(nullptr),
+    scalingReported_(true)
 {}
 
 
@@ -163,14 +158,49 @@ Foam::scalar Foam::ScalingCloud<CloudType>::escapedMass() const
 
 
 template<class CloudType>
-Foam::tmp<Foam::volScalarField>
-Foam::ScalingCloud<CloudType>::solidsFraction() const
+const Foam::volScalarField& Foam::ScalingCloud<CloudType>::solidsFraction()
 {
-    if (dualSolidsFraction_)
+    tmp<volScalarField> theta(solidsFractionModel_->solidsFraction());
+    if (!solidsFraction_.valid())
     {
-        return dualDeposition::New(this->mesh()).solidsFraction(*this);
+        solidsFraction_.reset
+        (
+            new volScalarField
+            (
+                IOobject
+                (
+                    this->name() + ":solidsFraction",
+                    this->mesh().time().timeName(),
+                    this->mesh(),
+                    IOobject::NO_READ,
+                    IOobject::NO_WRITE
+                ),
+                theta()
+            )
+        );
     }
-    return this->theta();
+    else
+    {
+        *solidsFraction_ == theta();
+    }
+    return *solidsFraction_;
+}
+
+
+template<class CloudType>
+void Foam::ScalingCloud<CloudType>::postEvolve()
+{
+    CloudType::postEvolve();
+
+    if
+    (
+        !scalingReported_
+     && returnReduce(this->size(), sumOp<label>()) > 0
+    )
+    {
+        scalingModel_->report();
+        scalingReported_ = true;
+    }
 }
 
 

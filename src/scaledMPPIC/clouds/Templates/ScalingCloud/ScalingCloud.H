@@ -32,17 +32,20 @@ Description
     It adds the cloud function object EscapeAccounting, which sums the mass
     leaving through escape patches (escapedMass()) for the divergence guard.
     It also rejects parcel properties that would make the run meaningless
-    (rho0, alphaMax, nParticle of the injection models), and gives the gas
-    its solids volume fraction (solidsFraction()) as the case selects.
+    (rho0, alphaMax, nParticle of the injection models), gives the gas its
+    solids volume fraction by the selected SolidsFractionModel, and prints
+    the parcel scaling (ScalingModel::report) after the first step with
+    parcels.
 
 Usage
     \verbatim
+    subModels
+    {
+        scalingModel    similarity;     // see ScalingModel
+    }
     solution
     {
-        // cell: each parcel's volume in the cell that holds it (OpenFOAM's
-        //       theta(), the default); dual: deposited through the dual
-        //       mesh, continuous and conservative (dualDeposition)
-        solidsFraction  dual;
+        solidsFraction  dual;           // see SolidsFractionModel
     }
     \endverbatim
 
@@ -57,6 +60,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "volFields.H"
 #include "ScalingModel.H"
+#include "SolidsFractionModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -77,8 +81,16 @@ class ScalingCloud
         //- The scaling of the inter-particle force with n_p
         autoPtr<ScalingModel<ScalingCloud<CloudType>>> scalingModel_;
 
-        //- Deposit the solids fraction through the dual mesh (else: cell)
-        bool dualSolidsFraction_;
+        //- How the parcels give the gas its solids fraction
+        autoPtr<SolidsFractionModel<ScalingCloud<CloudType>>>
+            solidsFractionModel_;
+
+        //- The solids fraction the gas saw last (<cloud>:solidsFraction,
+        //  registered for function objects, not written)
+        autoPtr<volScalarField> solidsFraction_;
+
+        //- Whether the parcel scaling has been reported
+        bool scalingReported_;
 
 
     // Private Member Functions
@@ -88,8 +100,6 @@ class ScalingCloud
         //  an injection's nParticle <= 0
         void checkProperties() const;
 
-        //- Read solution/solidsFraction (cell or dual)
-        bool readSolidsFraction() const;
 
 
 public:
@@ -153,8 +163,13 @@ public:
         //  declares an escape, on this processor (EscapeAccounting)
         scalar escapedMass() const;
 
-        //- The solids volume fraction the gas sees (solution/solidsFraction)
-        tmp<volScalarField> solidsFraction() const;
+        //- Update and return the solids volume fraction the gas sees
+        //  (solution/solidsFraction), kept as <cloud>:solidsFraction
+        const volScalarField& solidsFraction();
+
+        //- After a step: OpenFOAM's, then the scaling report once the
+        //  cloud holds parcels (the initial bed arrives in the first step)
+        void postEvolve();
 };
 
 

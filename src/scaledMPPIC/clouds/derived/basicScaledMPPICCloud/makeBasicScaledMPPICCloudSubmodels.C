@@ -15,7 +15,7 @@ License
 
 Description
     Run-time selection tables and models of basicScaledMPPICCloud: the
-    scaling models, and its MPPIC sub-models (packing with our scaled
+    scaling models, the solids-fraction models, and its MPPIC sub-models (packing with our scaled
     explicit, implicit and stressGradient models, OpenFOAM's damping and
     isotropy models).
     Forces, injection, patch interaction and the other kinematic sub-models
@@ -44,12 +44,19 @@ Description
 #include "Similarity.H"
 #include "PowerScaling.H"
 
+#include "CellSolidsFraction.H"
+#include "DualSolidsFraction.H"
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 makeScalingModel(basicScaledMPPICCloud);
 makeScalingModelType(NoScaling, basicScaledMPPICCloud);
 makeScalingModelType(Similarity, basicScaledMPPICCloud);
 makeScalingModelType(PowerScaling, basicScaledMPPICCloud);
+
+makeSolidsFractionModel(basicScaledMPPICCloud);
+makeSolidsFractionModelType(CellSolidsFraction, basicScaledMPPICCloud);
+makeSolidsFractionModelType(DualSolidsFraction, basicScaledMPPICCloud);
 
 // Into OpenFOAM's force table of the kinematic cloud (a name of our own)
 makeParticleForceModelType(EMMSBubblingDragForce, basicScaledMPPICCloud);

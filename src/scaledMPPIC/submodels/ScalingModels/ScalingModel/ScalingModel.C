@@ -17,6 +17,7 @@ License
 
 #include "ScalingModel.H"
 #include "mathematicalConstants.H"
+#include "parcelFill.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -126,68 +127,34 @@ Foam::tmp<Foam::scalarField> Foam::ScalingModel<CloudType>::cellFactor() const
 template<class CloudType>
 void Foam::ScalingModel<CloudType>::report() const
 {
-    const auto& mesh = this->owner().mesh();
-    const scalarField& V = mesh.V();
-
-    // In-plane cell size: the cube root of the volume in 3-D; in a
-    // pseudo-2-D case (one cell deep) the square root of the cell's area
-    const label nD = mesh.nGeometricD();
-    const vector span = mesh.bounds().span();
-    scalar depth = 1;
-    for (direction d = 0; d < vector::nComponents; ++d)
-    {
-        if (mesh.geometricD()[d] < 0)
-        {
-            depth *= span[d];
-        }
-    }
-
-    auto cellSize = [&](const label celli)
-    {
-        return (nD == 3) ? cbrt(V[celli]) : pow(V[celli]/depth, 1.0/nD);
-    };
-
-    scalar hMin = GREAT;
-    forAll(V, celli)
-    {
-        hMin = min(hMin, cellSize(celli));
-    }
-
     scalar npMin = GREAT, npMax = -GREAT;
     scalar dCGMin = GREAT, dCGMax = -GREAT;
-    scalar dCGbyH = 0, phi1 = 0;
     for (const auto& p : this->owner())
     {
         const scalar np = p.nParticle();
-        const scalar dCG = k(np)*p.d();
         npMin = min(npMin, np);
         npMax = max(npMax, np);
-        dCGMin = min(dCGMin, dCG);
-        dCGMax = max(dCGMax, dCG);
-        dCGbyH = max(dCGbyH, dCG/cellSize(p.cell()));
-        phi1 = max(phi1, np*p.volume()/V[p.cell()]);
+        dCGMin = min(dCGMin, k(np)*p.d());
+        dCGMax = max(dCGMax, k(np)*p.d());
     }
     reduce(npMin, minOp<scalar>());
     reduce(npMax, maxOp<scalar>());
     reduce(dCGMin, minOp<scalar>());
     reduce(dCGMax, maxOp<scalar>());
-    reduce(dCGbyH, maxOp<scalar>());
-    reduce(phi1, maxOp<scalar>());
-    reduce(hMin, minOp<scalar>());
 
-    const label nParcels =
-        returnReduce(this->owner().size(), sumOp<label>());
+    const parcelFill fill(this->owner());
+    const scalar hMin = smallestSolvedCellSize(this->owner().mesh());
 
     Info<< nl << "Parcel scaling (" << typeName << " " << this->modelType()
         << ", inter-particle force times 1/k^" << exponent() << ")" << nl;
 
-    if (nParcels == 0)
+    if (fill.nParcels == 0)
     {
         Info<< "    no parcels yet" << nl << endl;
         return;
     }
 
-    Info<< "    parcels                          = " << nParcels << nl
+    Info<< "    parcels                          = " << fill.nParcels << nl
         << "    n_p                              = " << npMin
         << " .. " << npMax << nl
         << "    k = n_p^(1/3)                    = " << k(npMin)
@@ -197,25 +164,23 @@ void Foam::ScalingModel<CloudType>::report() const
         << "    equivalent diameter k d_p (m)    = " << dCGMin
         << " .. " << dCGMax << nl
         << "    smallest cell size (m)           = " << hMin << nl
-        << "    largest k d_p / cell size        = " << dCGbyH << nl
-        << "    largest fill of one parcel phi_1 = " << phi1 << nl;
+        << "    largest k d_p / cell size        = "
+        << fill.largestSizeRatio << nl
+        << "    largest fill of one parcel phi_1 = " << fill.phi1 << nl;
 
-    // Measured with the stock solver (DESIGN section 3): phi_1 ~ 0.4 blew up
-    // within 0.05 s, phi_1 <~ 0.1 ran; the paper's largest stable n_p gave
-    // phi_1 ~ 0.15-0.18 and k d_p ~ 0.7 of the cell.
-    const scalar phi1Limit = 0.2;
-    if (dCGbyH >= 1)
+    if (fill.largestSizeRatio >= 1)
     {
         Info<< "    WARNING: a parcel's equivalent diameter k d_p reaches"
             << " the cell size: the classic MP-PIC diverges here (paper"
             << " section 5.2). Use fewer particles per parcel or larger"
             << " cells." << nl;
     }
-    if (phi1 > phi1Limit)
+    if (fill.phi1 > parcelFill::unstableFill)
     {
-        Info<< "    WARNING: one parcel fills " << phi1 << " of its cell"
-            << " (above " << phi1Limit << "): runs with phi_1 ~ 0.4 blew"
-            << " up within 0.05 s. Use fewer particles per parcel." << nl;
+        Info<< "    WARNING: one parcel fills " << fill.phi1 << " of its"
+            << " cell (above " << parcelFill::unstableFill << "): runs with"
+            << " phi_1 ~ 0.4 blew up within 0.05 s. Use fewer particles per"
+            << " parcel." << nl;
     }
     Info<< endl;
 }

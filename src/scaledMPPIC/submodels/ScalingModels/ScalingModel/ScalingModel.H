@@ -130,16 +130,11 @@ public:
 
     // Member Functions
 
-        //- Where the user finds the dictionary of an error: OpenFOAM names
-        //  it after <cloud>Properties, which our cases make by including
-        //  constant/cloudProperties
+        //- Where the user finds the dictionary of an error (OpenFOAM
+        //  names a dictionary after its file and the entries above it)
         static void whereToLook(Ostream& os, const dictionary& dict)
         {
-            os  << "    (" << dict.name() << ";" << nl
-                << "     in scaledMPPICFoam cases the entries are in"
-                << " constant/cloudProperties," << nl
-                << "     which constant/kinematicCloudProperties includes)"
-                << nl;
+            os  << "    (in " << dict.name() << ")" << nl;
         }
 
         //- The exponent m of k in the factor 1/k^m

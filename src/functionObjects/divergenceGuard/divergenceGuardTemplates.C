@@ -17,49 +17,32 @@ License
 
 #include "divergenceGuard.H"
 #include "packingLimit.H"
+#include "parcelFill.H"
+#include "gasCourantNumber.H"
 #include <cmath>
 
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<class CloudType>
-Foam::divergenceGuard::divergenceGuard
-(
-    const fvMesh& mesh,
-    const CloudType& cloud
-)
-:
-    mesh_(mesh),
-    dict_(mesh.time().controlDict().subOrEmptyDict("divergenceGuard")),
-    active_(dict_.getOrDefault<Switch>("active", true)),
-    maxCourant_(readPositive("maxCourant", 10)),
-    packingLimit_
-    (
+void Foam::functionObjects::divergenceGuard::readFor(const CloudType& cloud)
+{
+    maxCourant_ = readPositive("maxCourant", 10);
+    packingLimit_ =
         dict_.getOrDefault<scalar>
         (
             "packingLimit",
             Foam::packingLimit(cloud.subModelProperties(), 1)
-        )
-    ),
-    packingTolerance_
-    (
+        );
+    packingTolerance_ =
         dict_.getOrDefault<scalar>
         (
             "packingTolerance",
             defaultPackingTolerance(cloud.subModelProperties())
-        )
-    ),
-    packingTime_(dict_.getOrDefault<scalar>("packingTime", 0.05)),
-    maxMassLoss_(dict_.getOrDefault<scalar>("maxMassLoss", 0.01)),
-    requireParcels_(dict_.getOrDefault<Switch>("requireParcels", true)),
-    checked_(false),
-    overPackedSince_(-1),
-    massMax_(0),
-    massBase_(0),
-    massBaseSet_(false),
-    alphaMaxSeen_(0),
-    CoMaxSeen_(0),
-    stencilSize_(stencilSizes())
-{
+        );
+    packingTime_ = dict_.getOrDefault<scalar>("packingTime", 0.05);
+    maxMassLoss_ = dict_.getOrDefault<scalar>("maxMassLoss", 0.01);
+    requireParcels_ = dict_.getOrDefault<Switch>("requireParcels", true);
+
     if (!(packingLimit_ > 0 && packingLimit_ <= 1))
     {
         FatalIOErrorInFunction(dict_)
@@ -80,67 +63,21 @@ Foam::divergenceGuard::divergenceGuard
             << exit(FatalIOError);
     }
 
-    if (active_)
-    {
-        Info<< "divergenceGuard: stops the run if a field is not finite,"
-            << " the gas Courant number exceeds " << maxCourant_
-            << ", eps_s (smoothed) exceeds " << packingLimit_
-            << " + " << packingTolerance_ << " for " << packingTime_
-            << " s, or more than " << 100*maxMassLoss_
-            << "% of the solid mass vanishes (not through an escape patch)"
-            << nl << endl;
-    }
-}
-
-
-// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-template<class CloudType>
-Foam::string Foam::divergenceGuard::parcelFill(const CloudType& cloud) const
-{
-    // The parcel that fills most of its cell
-    scalar phiMax = -1;
-    scalar np = 0, d = 0, size = 0;
-    for (const auto& p : cloud)
-    {
-        const scalar phi = p.nParticle()*p.volume()/mesh_.V()[p.cell()];
-        if (phi > phiMax)
-        {
-            phiMax = phi;
-            np = p.nParticle();
-            d = p.d();
-            size = cellSize(p.cell());
-        }
-    }
-
-    // The values of the rank with the largest fill
-    const scalar phiGlobal = returnReduce(phiMax, maxOp<scalar>());
-    if (phiGlobal < 0)
-    {
-        return "the cloud holds no parcels";
-    }
-    vector npdsize = (phiMax == phiGlobal) ? vector(np, d, size) : vector::zero;
-    reduce(npdsize, maxOp<vector>());
-    np = npdsize.x();
-    d = npdsize.y();
-    size = npdsize.z();
-
-    OStringStream os;
-    os  << "the fullest parcel (n_p " << np << ", d_p " << d
-        << " m) fills phi_1 = " << phiGlobal << " of its cell; its size"
-        << " k d_p = " << cbrt(np)*d << " m is " << cbrt(np)*d/size
-        << " of the cell size " << size << " m."
-        << ((phiGlobal > 0.2 || cbrt(np)*d > 0.5*size)
-            ? " Parcels that large for the grid are the likely cause"
-              " (phi_1 above about 0.2 was unstable here): lower n_p or"
-              " coarsen the grid"
-            : "");
-    return os.str();
+    Info<< type() << " " << name() << ": stops the run if a field is not"
+        << " finite, the gas Courant number exceeds " << maxCourant_
+        << ", eps_s (smoothed) exceeds " << packingLimit_
+        << " + " << packingTolerance_ << " for " << packingTime_
+        << " s, or more than " << 100*maxMassLoss_
+        << "% of the solid mass vanishes (not through an escape patch)"
+        << nl << endl;
 }
 
 
 template<class CloudType>
-Foam::scalar Foam::divergenceGuard::earliestInjection(const CloudType& cloud)
+Foam::scalar Foam::functionObjects::divergenceGuard::earliestInjection
+(
+    const CloudType& cloud
+)
 {
     scalar soi = GREAT;
     bool any = false;
@@ -154,7 +91,10 @@ Foam::scalar Foam::divergenceGuard::earliestInjection(const CloudType& cloud)
 
 
 template<class CloudType>
-Foam::scalar Foam::divergenceGuard::massInjected(const CloudType& cloud)
+Foam::scalar Foam::functionObjects::divergenceGuard::massInjected
+(
+    const CloudType& cloud
+)
 {
     // Each model's total is already summed over the processors
     scalar mass = 0;
@@ -166,36 +106,41 @@ Foam::scalar Foam::divergenceGuard::massInjected(const CloudType& cloud)
 }
 
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
 template<class CloudType>
-void Foam::divergenceGuard::check
+void Foam::functionObjects::divergenceGuard::check
 (
     const CloudType& cloud,
     const volScalarField& theta,
-    const volVectorField& U,
-    const volScalarField& p,
-    const scalar CoNum
+    const scalar escaped
 )
 {
-    if (!active_)
-    {
-        return;
-    }
+    const surfaceScalarField& phi =
+        mesh_.lookupObject<surfaceScalarField>(phiName_);
+    const volVectorField& U = cloud.U();
+    const volScalarField* p =
+        mesh_.findObject<volScalarField>("p");
 
     // Parcels once the earliest injection has run for a step (an
     // injection that starts later, as in OpenFOAM's cyclone tutorial, is
     // waited for)
-    const scalar deltaT = mesh_.time().deltaTValue();
+    const scalar deltaT = time_.deltaTValue();
     if
     (
-        !checked_ && requireParcels_
-     && mesh_.time().value() >= earliestInjection(cloud) + deltaT*(1 - 1e-6)
+        !parcelsChecked_ && requireParcels_
+     && time_.value() >= earliestInjection(cloud) + deltaT*(1 - 1e-6)
     )
     {
-        checked_ = true;
+        parcelsChecked_ = true;
         if (returnReduce(cloud.size(), sumOp<label>()) == 0)
         {
+            writeVerdict
+            (
+                "failed",
+                "parcels",
+                "the cloud holds no parcels one time step after its"
+                " earliest injection started",
+                "its injection models gave none"
+            );
             FatalErrorInFunction
                 << "The cloud " << cloud.name() << " holds no parcels one"
                 << " time step after its earliest injection started: its"
@@ -203,8 +148,8 @@ void Foam::divergenceGuard::check
                 << " manualInjection) gave none. See "
                 << cloud.particleProperties().name()
                 << "/subModels/injectionModels, or set requireParcels false"
-                << " in " << mesh_.time().controlDict().name()
-                << "/divergenceGuard" << exit(FatalError);
+                << " in " << time_.controlDict().name()
+                << "/functions/" << name() << exit(FatalError);
         }
     }
 
@@ -221,21 +166,23 @@ void Foam::divergenceGuard::check
     reduce(mass, sumOp<scalar>());
     const scalar gasSum =
         cmptSum(gSum(cmptMag(U.primitiveField())))
-      + gSum(mag(p.primitiveField()))
+      + (p ? gSum(mag(p->primitiveField())) : 0)
       + gSum(theta.primitiveField());
 
     if (!std::isfinite(gasSum) || !std::isfinite(parcelSum))
     {
         fail
         (
+            "finite",
             word(std::isfinite(gasSum) ? "the parcel velocities" : "the gas")
           + " are not finite (NaN or infinity)",
-            "The solution diverged: " + parcelFill(cloud)
+            "The solution diverged: " + parcelFill(cloud).diagnosis()
           + " Otherwise reduce deltaT."
         );
     }
 
     // Every figure first, so that the status line can show them all
+    const scalar CoNum = gasCourantNumber(phi);
     CoMaxSeen_ = max(CoMaxSeen_, CoNum);
 
     // Over-packing, smoothed over each cell and its neighbours
@@ -246,14 +193,14 @@ void Foam::divergenceGuard::check
     const scalar sMax = returnReduce(sLocal, maxOp<scalar>());
     alphaMaxSeen_ = max(alphaMaxSeen_, sMax);
 
-    const scalar now = mesh_.time().value();
+    const scalar now = time_.value();
     if (sMax <= packingLimit_ + packingTolerance_)
     {
         overPackedSince_ = -1;
     }
     else if (overPackedSince_ < 0)
     {
-        overPackedSince_ = now - mesh_.time().deltaTValue();
+        overPackedSince_ = now - deltaT;
     }
     const bool overPacked =
         overPackedSince_ >= 0 && now - overPackedSince_ > packingTime_;
@@ -261,7 +208,6 @@ void Foam::divergenceGuard::check
     // Solid mass that vanished: the cloud against what the injections
     // added less what left through escape patches
     const scalar injected = massInjected(cloud);
-    const scalar escaped = returnReduce(cloud.escapedMass(), sumOp<scalar>());
     if (!massBaseSet_)
     {
         massBase_ = mass - injected + escaped;
@@ -272,15 +218,9 @@ void Foam::divergenceGuard::check
     const scalar lost = expected - mass;
     const bool massLost = massMax_ > 0 && lost > maxMassLoss_*massMax_;
 
-    if (mesh_.time().writeTime() || CoNum > maxCourant_ || overPacked
-     || massLost)
+    if (time_.writeTime() || CoNum > maxCourant_ || overPacked || massLost)
     {
-        Info<< "divergenceGuard: smoothed eps_s max " << sMax
-            << " (largest so far " << alphaMaxSeen_ << "), gas Courant number"
-            << " largest so far " << CoMaxSeen_ << "; solid mass "
-            << mass << " kg (" << 100*mass/max(massMax_, VSMALL)
-            << "% of the most held; escaped " << escaped << " kg)" << nl
-            << endl;
+        writeStatus(sMax, CoNum, mass, escaped);
     }
 
     if (CoNum > maxCourant_)
@@ -290,8 +230,10 @@ void Foam::divergenceGuard::check
             << maxCourant_;
         fail
         (
+            "Courant",
             os.str(),
-            "The gas velocity ran away: reduce deltaT, or " + parcelFill(cloud)
+            "The gas velocity ran away: reduce deltaT, or "
+          + parcelFill(cloud).diagnosis()
         );
     }
 
@@ -310,9 +252,10 @@ void Foam::divergenceGuard::check
             << " at " << centre;
         fail
         (
+            "packing",
             os.str(),
             "Over-packing that the packing model cannot undo: "
-          + parcelFill(cloud)
+          + parcelFill(cloud).diagnosis()
         );
     }
 
@@ -327,6 +270,7 @@ void Foam::divergenceGuard::check
             << "; parcels " << returnReduce(cloud.size(), sumOp<label>());
         fail
         (
+            "mass",
             os.str(),
             "Parcels left through a patch that the patchInteraction model"
             " does not declare an escape (OpenFOAM removes parcels that hit"
