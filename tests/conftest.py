@@ -1,13 +1,28 @@
-# scaledMPPICFoam tests: shared fixtures. License: GPL-3.0-or-later
+# scaledMPPICFoam tests: shared set-up. License: GPL-3.0-or-later
+#
+# tests/unit: pure Python, no OpenFOAM needed (python3 -m pytest tests/unit);
+# the other tests run OpenFOAM cases and need its environment (./Alltest).
 import os
 import sys
 
 import pytest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+# the scaledmppic package (python/), as the command-line tools import it
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__))), 'python'))
 
 
-@pytest.fixture(autouse=True, scope='session')
-def _openfoam_environment():
+@pytest.fixture(autouse=True)
+def _openfoam_environment(request):
+    if request.node.get_closest_marker('unit'):
+        return
     if not os.environ.get('WM_PROJECT_DIR') or not os.environ.get('FOAM_USER_APPBIN'):
         pytest.exit('no OpenFOAM environment: run the tests through ./Alltest', 2)
+
+
+def pytest_collection_modifyitems(config, items):
+    """The tests of tests/unit carry the marker unit (./Alltest -quick)."""
+    unit = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'unit')
+    for item in items:
+        if os.path.abspath(str(item.fspath)).startswith(unit + os.sep):
+            item.add_marker(pytest.mark.unit)

@@ -2,20 +2,19 @@
 # EMMS/bubbling drag: Ding-Gidaspow times H_d (paper Eq. 27-30).
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
-import math
 import os
 import shutil
 
 import pytest
 
-import foamcase as fc
+from scaledmppic import case as fc
 from test_foundation import compare_runs
 
 RHO_G, MU_G, D_P = 1.2, 1.8e-5, 0.00019
 ALPHAS = [0.40, 0.55, 0.70, 0.7999, 0.80, 0.85, 0.95, 0.999]
 RES = [0.01, 0.5, 5.0, 80.0, 1100.0, 1250.0, 3000.0]   # eps*Re both sides of 1000
 
-# Zhang, Lu, Wang & Li, Chem. Eng. J. 162 (2010) 821, Table 1 (DESIGN.md)
+# Zhang, Lu, Wang & Li, Chem. Eng. J. 162 (2010) 821, Table 1 (doc/physics.md section 4)
 ZHANG = [
     (0.65, 0.712, (-0.70, 3.35, -5.36, 2.93), (107.42, -509.47, 799.18, -414.05),
      (3.87, -16.80, 29.54, -17.62)),
@@ -88,6 +87,7 @@ def bed(tmp_path):
 
 
 @pytest.mark.parametrize('n', [2.7, 2.65])
+@pytest.mark.quick
 def test_drag_coefficient_matches_formulas(bed, n):
     rows = drag_table(bed, 'type constant; value 0.37;', n)
     worst = 0
@@ -103,8 +103,9 @@ def test_drag_coefficient_matches_formulas(bed, n):
     assert any(a >= 0.8 and a*Re > 1000 for a, Re, *_ in rows)
 
 
+@pytest.mark.quick
 def test_zhang_correlation_test_vector(bed):
-    """The published coefficient set of DESIGN.md, read as a correlation."""
+    """The published coefficient set (doc/physics.md section 4), read as a correlation."""
     alphas = [0.66, 0.70, 0.712, 0.75, 0.9, 0.95, 0.976, 0.98, 0.99, 0.998,
               0.5, 0.999]
     res = [0.0, 0.3, 3.0, 30.0, 300.0]
@@ -122,6 +123,7 @@ def test_zhang_correlation_test_vector(bed):
     assert [hd for a, _, _, hd in rows if a in (0.5, 0.999)] == [1.0]*10
 
 
+@pytest.mark.quick
 def test_correlation_and_equivalent_table_agree(bed):
     """A correlation with c = 0 is H_d = a(eps): the table of a at its
     nodes must give the same drag there."""
@@ -192,6 +194,7 @@ def test_lower_Hd_gives_lower_expansion(tmp_path):
     ('type lookup; value 1;', ['lookup', 'constant', 'correlation', 'table']),
 ], ids=['table-negative', 'constant-zero', 'range-outside', 'missing-c',
         'correlation-nan', 'unknown-Re', 'unknown-type'])
+@pytest.mark.quick
 def test_bad_Hd_input_is_a_clear_error(bed, hd, expect):
     fc.set_drag(bed, fc.emms_drag(hd))
     rc, out = fc.run(['scaledMPPICFoam'], cwd=bed, check=False, timeout=120)

@@ -8,7 +8,9 @@ import os
 import re
 import shutil
 
-import foamcase as fc
+import pytest
+
+from scaledmppic import case as fc
 
 FIELDS = ['U.air', 'p', 'phi.air', 'alpha.air']
 CLOUD_FIELDS = ['U', 'd', 'nParticle', 'UCorrect']
@@ -33,6 +35,7 @@ def compare_runs(a, b, time):
     return out
 
 
+@pytest.mark.quick
 def test_matches_stock_MPPICFoam(tmp_path):
     """Same case, same steps: our solver and /usr/bin/MPPICFoam agree to
     round-off in every gas and cloud field."""
@@ -58,11 +61,36 @@ def test_matches_stock_MPPICFoam(tmp_path):
     assert all(d < 1e-12 for d in diffs.values()), diffs
 
 
+@pytest.mark.quick
+def test_binary_fields_read_as_their_ascii_originals(tmp_path):
+    """Our readers (scaledmppic.foamio) read what OpenFOAM writes in
+    binary: a run written in ASCII at 17 digits, converted by OpenFOAM's
+    foamFormatConvert, reads to the same values, gas and cloud fields."""
+    ascii = fc.make_bed(str(tmp_path/'ascii'), end_time=0.002)
+    fc.run(['scaledMPPICFoam'], cwd=ascii, log='log.scaledMPPICFoam')
+    binary = str(tmp_path/'binary')
+    shutil.copytree(ascii, binary)
+    fc.foam_set(binary, 'system/controlDict', 'writeFormat', 'binary')
+    fc.run(['foamFormatConvert'], cwd=binary, log='log.foamFormatConvert')
+    t = fc.latest_time(ascii)
+    cloud = os.path.join('lagrangian', 'kinematicCloud')
+    for name in ('alpha.air', 'U.air', 'p'):
+        a, b = (os.path.join(c, t, name) for c in (ascii, binary))
+        assert re.search(rb'format\s+binary;', open(b, 'rb').read(2000)), name
+        assert fc.read_internal(a) == fc.read_internal(b), name
+    for name in ('d', 'U', 'nParticle'):
+        a, b = (os.path.join(c, t, cloud, name) for c in (ascii, binary))
+        assert re.search(rb'format\s+binary;', open(b, 'rb').read(2000)), name
+        assert fc.read_cloud_field(a) == fc.read_cloud_field(b), name
+    assert len(fc.read_cloud_field(os.path.join(binary, t, cloud, 'd'))) > 1000
+
+
 def decomposition_of(case):
     """The cell-to-processor list written by decomposePar -cellDist."""
     return fc.read_internal(os.path.join(case, '0', 'cellDist'))
 
 
+@pytest.mark.quick
 def test_metis_decomposition_is_real(tmp_path):
     """decomposePar with method metis loads our libmetisDecomp, and Debian's
     dummy (the fallback) would have refused."""

@@ -11,7 +11,7 @@ import shutil
 
 import pytest
 
-import foamcase as fc
+from scaledmppic import case as fc
 from test_foundation import compare_runs
 
 STOCK_CLOUD = 'constant/kinematicCloudProperties'
@@ -95,6 +95,28 @@ def test_stock_injection_channel_is_an_open_system(tmp_path):
     assert abs(ours[0] - theirs[-1]) < 1e-9*theirs[-1]
 
 
+def test_guard_in_the_stock_solver(tmp_path):
+    """Our divergence guard is a function object that OpenFOAM's own
+    MPPICFoam loads (libs): on injectionChannel, which the stock solver
+    otherwise ends with SIGFPE a few steps in, it stops the run with the
+    Courant diagnosis and its verdict, as in ours (the stock cloud has no
+    escape sum: the mass check counts what left as lost, but the Courant
+    number stops the run first)."""
+    case, end = stock_tutorial('injectionChannel', str(tmp_path/'stock'),
+                               steps=4)
+    add_guard(case)
+    rc, out = fc.run(['MPPICFoam'], cwd=case, check=False,
+                     log='log.MPPICFoam', timeout=600)
+    err = out[out.find('FOAM FATAL'):]
+    print(err[:600])
+    assert not any(c in out for c in ('sigFpe', 'printStack'))
+    assert rc != 0
+    assert re.search(r'The run diverged at time 0.0002: the gas Courant'
+                     r' number \S+ exceeds maxCourant 10', err)
+    verdict = fc.read_verdict(case)
+    assert verdict['outcome'] == 'failed' and verdict['check'] == 'Courant'
+
+
 def test_escape_patches_are_not_a_loss(tmp_path):
     """The small bed fluidized at 0.3 m/s with its side walls declared
     escape (localInteraction): parcels leave, the guard counts them as
@@ -148,6 +170,7 @@ def test_mass_removed_at_an_undeclared_patch_is_a_loss(tmp_path):
     assert 'does not declare an escape' in err
 
 
+@pytest.mark.quick
 def test_required_parcels_wait_for_the_injection(tmp_path):
     """A dilute bed (eps_s 0.05) whose manualInjection starts at 0.004 s
     (SOI) runs its first 20 steps without parcels and is not stopped for it;

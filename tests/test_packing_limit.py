@@ -6,11 +6,10 @@
 # -----------------------------------------------------------------------------
 import math
 import os
-import re
 
 import pytest
 
-import foamcase as fc
+from scaledmppic import case as fc
 from columns import RHO_P, static_column
 
 CLOUD = 'constant/cloudProperties'
@@ -163,7 +162,7 @@ def test_half_cell_parcels_pack_no_more_under_similarity(tmp_path):
     holds alphaPacked + 0.02 at this parcel size (time-averaged dual eps_s
     up to 0.70 in single cells, whatever the step: 0.70, 0.71, 0.74 at 1e-3,
     5e-4, 2.5e-4 s): a bed of parcels half a cell in size is not resolved
-    by the averaging (README, packing)."""
+    by the averaging (validation/report/packing.md)."""
     nx, ny, width, height = 28, 80, 0.14, 0.4
     cell = (width/nx)*(height/ny)*0.002
     d = 0.00019

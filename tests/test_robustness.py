@@ -15,7 +15,7 @@ import time
 
 import pytest
 
-import foamcase as fc
+from scaledmppic import case as fc
 from test_foundation import compare_runs
 
 CLOUD = 'constant/cloudProperties'
@@ -86,7 +86,8 @@ BROKEN = {
     'nParticle-zero': (
         lambda c: fc.foam_set(c, CLOUD, 'subModels/injectionModels/initialBed/'
                               'nParticle', 0),
-        ['scaledMPPICFoam'], ['nParticle 0', 'initialBed', 'cloudProperties']),
+        ['scaledMPPICFoam'], ['nParticle 0', 'initialBed',
+                              'kinematicCloudProperties']),
     'nParticle-negative': (
         lambda c: fc.foam_set(c, CLOUD, 'subModels/injectionModels/initialBed/'
                               'nParticle', -50),
@@ -169,6 +170,7 @@ BROKEN = {
 
 
 @pytest.mark.parametrize('name', sorted(BROKEN))
+@pytest.mark.quick
 def test_broken_case_is_a_clear_error(base, tmp_path, name):
     change, cmd, words = BROKEN[name][:3]
     aborts = BROKEN[name][3:] == ('aborts',)
@@ -188,6 +190,7 @@ def test_broken_case_is_a_clear_error(base, tmp_path, name):
         assert c not in out, c
 
 
+@pytest.mark.quick
 def test_more_ranks_than_the_decomposition_is_a_clear_error(base, tmp_path):
     case = copy_case(base, tmp_path/'ranks')
     fc.foam_set(case, 'system/decomposeParDict', 'numberOfSubdomains', 2)
@@ -207,7 +210,7 @@ def test_more_ranks_than_the_decomposition_is_a_clear_error(base, tmp_path):
 # ------------------------------------------------------ the divergence guard
 def test_guard_stops_a_bed_of_too_large_parcels(tmp_path):
     """n_p 8000 on 5 mm cells, 2 mm deep: one parcel fills 0.57 of its cell
-    (DESIGN: phi_1 above about 0.4 blew up). The guard stops the run (the
+    (doc/physics.md: phi_1 above about 0.4 blew up). The guard stops the run (the
     gas Courant number ran away in 0.032 s here with the tutorial's dual
     solids fraction, in 0.016 s with the cell one; over-packing is the
     other way it goes) with the time and the fill, and writes that time.
@@ -230,6 +233,7 @@ def test_guard_stops_a_bed_of_too_large_parcels(tmp_path):
     assert float(t) < 0.1
 
 
+@pytest.mark.quick
 def test_guard_thresholds_come_from_the_dictionary(base, tmp_path):
     """A healthy bed runs through with the defaults (the base case) and
     stops when maxCourant is set below its Courant number."""

@@ -9,7 +9,7 @@ import shutil
 
 import pytest
 
-import foamcase as fc
+from scaledmppic import case as fc
 from test_foundation import compare_runs
 from columns import static_column
 
@@ -22,6 +22,7 @@ def run_solver(case, solver='scaledMPPICFoam', timeout=600):
     return fc.latest_time(case)
 
 
+@pytest.mark.quick
 def test_similarity_with_one_particle_per_parcel_equals_none(tmp_path):
     """n_p = 1 means k = 1: similarity must give the classic results."""
     # n_p = 1 needs few particles: a shallow bed of 1 mm particles
@@ -102,6 +103,7 @@ TWENTY = [round(500*8**(i/19.0)) for i in range(20)]
     ('stressGradient', [500, 2000, 4000]),
     ('stressGradient', TWENTY)], ids=['explicit', 'stressGradient',
                                       'stressGradient-binned'])
+@pytest.mark.quick
 def test_packing_correction_is_one_over_k_per_parcel(tmp_path, packing, nps):
     """Each parcel's packing correction (explicit: before limiting) under
     similarity is 1/k of that under none, k from its own n_p; power with
@@ -285,6 +287,7 @@ def test_stress_gradient_column_rests_at_the_equilibrium(tmp_path):
      ['powerCoeffs']),
 ], ids=['missing', 'unknown', 'negative-exponent', 'nan-exponent',
         'missing-coeffs'])
+@pytest.mark.quick
 def test_bad_scaling_input_is_a_clear_error(tmp_path, edit, expect):
     case = fc.make_bed(str(tmp_path/'bed'), end_time=0.002)
     for entry, value in edit.items():

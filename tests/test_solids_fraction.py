@@ -12,7 +12,7 @@ import os
 
 import pytest
 
-import foamcase as fc
+from scaledmppic import case as fc
 
 CP = 'constant/cloudProperties'
 
@@ -88,6 +88,7 @@ def test_dual_deposition_removes_the_pressure_jitter(tmp_path):
     assert jitter['dual'] < 0.1*jitter['cell']
 
 
+@pytest.mark.quick
 def test_unknown_solids_fraction_is_rejected(tmp_path):
     case = fc.make_bed(str(tmp_path/'bad'), end_time=0.0004,
                        cloud={'solution/solidsFraction': 'smooth'})

@@ -14,7 +14,7 @@ import sys
 
 import pytest
 
-import foamcase as fc
+from scaledmppic import case as fc
 
 
 def allrun(tmp_path, bed, *args, name='case', settings=None, timeout=900):

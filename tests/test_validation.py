@@ -12,7 +12,9 @@ import os
 import shutil
 import signal
 
-import foamcase as fc
+import pytest
+
+from scaledmppic import case as fc
 
 ALLRUN = os.path.join(fc.ROOT, 'validation', 'Allrun')
 # the sweep grid at its own time step (5e-4 s): the stability map then has
@@ -115,6 +117,7 @@ def test_reduced_sweep_and_resume(tmp_path):
         open(os.path.join(out, 'report.md')).read()
 
 
+@pytest.mark.quick
 def test_report_only_runs_nothing(tmp_path):
     runs = str(tmp_path/'runs')
     rc, log = fc.run([ALLRUN, '-np', '2000', '-models', 'similarity',
@@ -125,6 +128,7 @@ def test_report_only_runs_nothing(tmp_path):
     assert not os.path.exists(runs) and not os.path.exists(tmp_path/'out')
 
 
+@pytest.mark.quick
 def test_bad_budget_and_time_step(tmp_path):
     rc, log = fc.run([ALLRUN, '-hours', '0'], cwd=str(tmp_path), check=False)
     assert rc != 0 and '-hours needs a positive number of hours' in log

@@ -35,20 +35,6 @@ namespace functionObjects
 }
 
 
-// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-Foam::word Foam::functionObjects::bedMonitor::continuousPhase() const
-{
-    const IOdictionary* transport =
-        mesh_.findObject<IOdictionary>("transportProperties");
-    if (transport && transport->found("continuousPhase"))
-    {
-        return transport->get<word>("continuousPhase");
-    }
-    return word::null;
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::functionObjects::bedMonitor::bedMonitor
@@ -97,7 +83,7 @@ bool Foam::functionObjects::bedMonitor::read(const dictionary& dict)
     fvMeshFunctionObject::read(dict);
     writeFile::read(dict);
 
-    const word phase(continuousPhase());
+    const word phase(continuousPhase(mesh_));
     cloudName_ = dict.getOrDefault<word>("cloud", "kinematicCloud");
     alphaName_ =
         dict.getOrDefault<word>("alpha", IOobject::groupName("alpha", phase));

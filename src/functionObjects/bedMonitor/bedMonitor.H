@@ -104,13 +104,6 @@ class bedMonitor
         scalar left_;
 
 
-    // Private Member Functions
-
-        //- The continuous phase of the solver's transportProperties, if
-        //  any: the suffix of its alpha and phi
-        word continuousPhase() const;
-
-
 public:
 
     //- Runtime type information

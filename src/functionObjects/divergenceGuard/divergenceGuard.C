@@ -130,22 +130,6 @@ Foam::scalar Foam::functionObjects::divergenceGuard::defaultPackingTolerance
 }
 
 
-Foam::word Foam::functionObjects::divergenceGuard::defaultPhiName() const
-{
-    const IOdictionary* transport =
-        mesh_.findObject<IOdictionary>("transportProperties");
-    if (transport && transport->found("continuousPhase"))
-    {
-        return IOobject::groupName
-        (
-            "phi",
-            transport->get<word>("continuousPhase")
-        );
-    }
-    return "phi";
-}
-
-
 void Foam::functionObjects::divergenceGuard::writeVerdict
 (
     const word& outcome,
@@ -308,7 +292,12 @@ bool Foam::functionObjects::divergenceGuard::read(const dictionary& dict)
     dict_ = dict;
 
     cloudName_ = dict.getOrDefault<word>("cloud", "kinematicCloud");
-    phiName_ = dict.getOrDefault<word>("phi", defaultPhiName());
+    phiName_ =
+        dict.getOrDefault<word>
+        (
+            "phi",
+            IOobject::groupName("phi", continuousPhase(mesh_))
+        );
 
     // The defaults that come from the cloud's packing model
     const kinematicCloud* cloud = mesh_.findObject<kinematicCloud>(cloudName_);

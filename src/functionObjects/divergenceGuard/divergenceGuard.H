@@ -188,10 +188,6 @@ class divergenceGuard
         //- The default packingTolerance for the cloud's packing model
         static scalar defaultPackingTolerance(const dictionary& subModels);
 
-        //- The default gas flux: phi.<continuousPhase> of the solver's
-        //  transportProperties, else phi
-        word defaultPhiName() const;
-
         //- Write the verdict (once)
         void writeVerdict
         (

@@ -18,6 +18,7 @@ License
 #include "gasCourantNumber.H"
 #include "fvMesh.H"
 #include "fvcSurfaceIntegrate.H"
+#include "IOdictionary.H"
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
@@ -47,6 +48,18 @@ Foam::scalar Foam::gasCourantNumber(const surfaceScalarField& phi)
 {
     scalar meanCo = 0;
     return gasCourantNumber(phi, meanCo);
+}
+
+
+Foam::word Foam::continuousPhase(const objectRegistry& obr)
+{
+    const IOdictionary* transport =
+        obr.findObject<IOdictionary>("transportProperties");
+    if (transport && transport->found("continuousPhase"))
+    {
+        return transport->get<word>("continuousPhase");
+    }
+    return word::null;
 }
 
 

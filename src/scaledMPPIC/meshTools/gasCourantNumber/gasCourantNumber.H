@@ -22,7 +22,8 @@ Description
     CourantNo.H. The solver's time-step control and the function objects
     (divergenceGuard, bedMonitor) take it from here, so that they report
     the same figure: the Courant number of the gas flux phic, not of the
-    interstitial velocity.
+    interstitial velocity. Also the name of the gas phase, whence the names
+    of its fields.
 
 Usage
     \verbatim
@@ -50,6 +51,11 @@ scalar gasCourantNumber(const surfaceScalarField& phi, scalar& meanCo);
 
 //- The largest Courant number of phi over the current deltaT
 scalar gasCourantNumber(const surfaceScalarField& phi);
+
+//- The gas phase's name of the solver's transportProperties
+//  (continuousPhase of OpenFOAM's MPPIC solvers), or empty: the suffix of
+//  the gas fields (alpha.air, phi.air) the function objects look up
+word continuousPhase(const objectRegistry& obr);
 
 } // End namespace Foam
 

@@ -37,7 +37,7 @@ Description
     gradient: the drag then carries the buoyancy of the bed. With H_d = 1
     and n = 2.65 it is OpenFOAM's ErgunWenYuDrag.
 
-    Choices the paper leaves open (DESIGN.md section 1): its Eq. 29 prints
+    Choices the paper leaves open (doc/physics.md section 4): its Eq. 29 prints
     eps_s in Re; we take the standard eps_g Re in Cd0, as Ding-Gidaspow and
     OpenFOAM do. Its Eq. 27 mixes per-particle and per-mixture forms; we
     use the form above. The diameter is the sample particle's d_p, never

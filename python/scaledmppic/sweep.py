@@ -31,12 +31,12 @@ import time
 
 import numpy as np
 
-import bedstats
-import deviation as dv
-from foamio import (read_internal, grid_indices, case_setting, time_dirs,
+from . import bedstats
+from . import deviation as dv
+from .foamio import (read_internal, grid_indices, case_setting, time_dirs,
                     dict_number, read_dat_parts, read_verdict)
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from . import ROOT
 SOLVER = 'scaledMPPICFoam'
 CONTINUED = '// sweep: continued from the last written time'
 WRITE_FLAG = 'writeInProgress'   # the solver's flag (solverControls)
@@ -274,13 +274,16 @@ class Run:
 
     def profiles(self):
         """Axial eps_s and lateral eps_s, v_p at the profile height over the
-        statistics window, each with its noise (halves of the window)."""
+        statistics window, each with its noise (halves of the window), from
+        the case's fieldAverage (which averages from statsStart, the
+        window's start, every step)."""
         prof = bedstats.AxialProfiles(self.case)
-        tt = self.snapshots()
-        mean, noise, n = prof.window(self.stats_from, self.end_time, tt)
+        mean, noise = prof.averaged(self.stats_from, self.end_time)
         out = dict(z=prof.z.tolist(), axial=mean.tolist(),
-                   axial_noise=noise.tolist(), snapshots=n)
-        out.update(lateral_profiles(self.case, tt))
+                   axial_noise=noise.tolist(), snapshots=len(self.snapshots()),
+                   averaging='fieldAverage')
+        out.update(lateral_profiles(self.case, self.stats_from,
+                                    self.end_time))
         return out
 
 
@@ -312,9 +315,10 @@ def solids_above(case, tt, heights):
     return float(m[prof.z > heights*static].sum()/max(m.sum(), 1e-300))
 
 
-def lateral_profiles(case, tt):
+def lateral_profiles(case, t0, t1):
     """eps_s and the solids' volume-weighted axial velocity v_p across the
-    width at profileHeight, from the snapshots tt (time folders); noise from
+    width at profileHeight over [t0, t1], from fieldAverage's means of
+    alpha.air, kinematicCloud:alphas and kinematicCloud:alphasU; noise from
     the halves of the window."""
     C = read_internal(os.path.join(case, '0', 'C'))
     nx, ny = int(case_setting(case, 'nx')), int(case_setting(case, 'ny'))
@@ -324,28 +328,16 @@ def lateral_profiles(case, tt):
     row = int(min(ny - 1, case_setting(case, 'profileHeight')/height*ny))
     cells = np.nonzero(iy == row)[0]
     order = cells[np.argsort(ix[cells])]
-    eps, flux = [], []
-    for t in tt:
-        a = np.array(read_internal(os.path.join(case, t, 'alpha.air'), len(C)))
-        s = np.array(read_internal(os.path.join(case, t, 'kinematicCloud:alphas'),
-                                   len(C)))
-        su = np.array(read_internal(os.path.join(case, t,
-                                                 'kinematicCloud:alphasU'), len(C)))
-        eps.append(1 - a[order])
-        flux.append((s[order], su[order, 1]))
-    eps = np.array(eps)
-    s = np.array([f[0] for f in flux])
-    su = np.array([f[1] for f in flux])
-    h = len(eps)//2
-
-    def vp(sl):
-        return su[sl].sum(axis=0)/np.maximum(s[sl].sum(axis=0), 1e-12)
+    means = bedstats.WindowMeans(case, t0, t1)
+    eps = [1 - m[order] for m in means.halves('alpha.air', len(C))]
+    s = [m[order] for m in means.halves('kinematicCloud:alphas', len(C))]
+    su = [m[order, 1] for m in means.halves('kinematicCloud:alphasU', len(C))]
+    vp = [f/np.maximum(a, 1e-12) for f, a in zip(su, s)]
     x = (np.arange(nx) + 0.5)*width/nx
-    return dict(x=x.tolist(), lateral_eps=eps.mean(axis=0).tolist(),
-                lateral_eps_noise=bedstats.noise(eps[:h], eps[h:2*h]).tolist(),
-                lateral_vp=vp(slice(None)).tolist(),
-                lateral_vp_noise=(np.abs(vp(slice(0, h)) - vp(slice(h, 2*h)))
-                                  / 2).tolist())
+    return dict(x=x.tolist(), lateral_eps=eps[0].tolist(),
+                lateral_eps_noise=bedstats.noise([eps[1]], [eps[2]]).tolist(),
+                lateral_vp=vp[0].tolist(),
+                lateral_vp_noise=bedstats.noise([vp[1]], [vp[2]]).tolist())
 
 
 # ------------------------------------------------------------- deviations

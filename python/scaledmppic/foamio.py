@@ -1,11 +1,14 @@
 # -----------------------------------------------------------------------------
-# scaledMPPICFoam: a reader of ASCII OpenFOAM fields (internal fields of
-# vol/surface fields, lagrangian fields, positions) and the time folders of a
-# case, for our scripts and tests.
+# scaledmppic.foamio: readers of what OpenFOAM writes - fields (internal
+# fields of vol/surface fields and lagrangian fields, ASCII or binary),
+# ASCII positions, dictionaries' numbers, the time folders of a case - and
+# of what function objects write under postProcessing/ (OpenFOAM's writeFile
+# tables, the divergence guard's verdict).
 # Standard library only. License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
 import os
 import re
+import struct
 import sys
 
 _num = r'[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?'
@@ -45,9 +48,59 @@ def _parse_list(text, pos):
     return vals
 
 
+# components of the value types of binary lists, and their struct codes
+_COMPONENTS = {'scalar': 1, 'vector': 3, 'sphericalTensor': 1,
+               'symmTensor': 6, 'tensor': 9, 'label': 1}
+
+
+def _binary_header(data, path):
+    """Whether a file's FoamFile header says format binary; checks that its
+    arch is the one we decode (little-endian, 32-bit labels, 64-bit
+    scalars: OpenFOAM's default build)."""
+    m = re.search(rb'FoamFile\s*\{([^}]*)\}', data)
+    if not m or not re.search(rb'format\s+binary\s*;', m.group(1)):
+        return False
+    arch = re.search(rb'arch\s+"([^"]*)"', m.group(1))
+    if arch and arch.group(1) != b'LSB;label=32;scalar=64':
+        raise ValueError('%s: binary arch %s; only LSB;label=32;scalar=64 is '
+                         'read' % (path, arch.group(1).decode()))
+    return True
+
+
+def _binary_list(data, pos, kind, path):
+    """A binary list 'N(<bytes>)' (or 'N{<bytes>}', uniform) of value type
+    kind at data[pos:]."""
+    # (line comments, such as OpenFOAM's separator line, may come first)
+    m = re.compile(rb'(?:\s*//[^\n]*\n)*\s*(\d+)\s*([({])').match(data, pos)
+    if not m:
+        raise ValueError('%s: no list at byte %d' % (path, pos))
+    n, ncomp = int(m.group(1)), _COMPONENTS[kind]
+    code, size = ('i', 4) if kind == 'label' else ('d', 8)
+    count = ncomp*(1 if m.group(2) == b'{' else n)
+    end = m.end() + size*count
+    if data[end:end + 1] not in (b')', b'}'):
+        raise ValueError('%s: binary list of %d %s not closed where expected'
+                         % (path, n, kind))
+    vals = struct.unpack('<%d%s' % (count, code), data[m.end():end])
+    if m.group(2) == b'{':
+        vals = vals*n
+    if ncomp == 1:
+        return [float(v) for v in vals]
+    return [tuple(vals[i:i + ncomp]) for i in range(0, len(vals), ncomp)]
+
+
 def read_internal(path, ncells=None):
-    """The internal field of an ASCII vol/surface field, as a list."""
-    text = _strip_comments(open(path).read())
+    """The internal field of a vol/surface field (ASCII or binary), as a
+    list: floats, or tuples for vectors and tensors."""
+    data = open(path, 'rb').read()
+    if _binary_header(data, path):
+        m = re.search(rb'internalField\s+uniform\s', data)
+        if not m:
+            m = re.search(rb'internalField\s+nonuniform\s+List<(\w+)>', data)
+            if not m:
+                raise ValueError('no internalField in ' + path)
+            return _binary_list(data, m.end(), m.group(1).decode(), path)
+    text = _strip_comments(data.decode('latin-1'))
     m = re.search(r'internalField\s+uniform\s+(\([^)]*\)|' + _num + r')\s*;',
                   text)
     if m:
@@ -60,8 +113,15 @@ def read_internal(path, ncells=None):
 
 
 def read_cloud_field(path):
-    """An ASCII lagrangian field (the list after the FoamFile header)."""
-    text = _strip_comments(open(path).read())
+    """A lagrangian field, ASCII or binary (the list after the FoamFile
+    header; its class, e.g. scalarField or vectorField, gives the type)."""
+    data = open(path, 'rb').read()
+    if _binary_header(data, path):
+        m = re.search(rb'FoamFile\s*\{([^}]*)\}', data)
+        cls = re.search(rb'class\s+(\w+?)Field\s*;', m.group(1))
+        kind = cls.group(1).decode() if cls else 'scalar'
+        return _binary_list(data, m.end(), kind, path)
+    text = _strip_comments(data.decode('latin-1'))
     m = re.search(r'FoamFile\s*\{[^}]*\}', text)
     return _parse_list(text, m.end() if m else 0)
 

@@ -10,7 +10,7 @@ import csv
 import datetime
 import os
 
-import sweep
+from . import sweep
 
 COLOURS = {'none': 'tab:red', 'similarity': 'tab:blue', 'power': 'tab:green'}
 NAMES = {'none': 'classic (none)', 'similarity': 'scaled (similarity)',

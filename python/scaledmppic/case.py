@@ -1,6 +1,6 @@
 # -----------------------------------------------------------------------------
-# scaledMPPICFoam test helpers: small cases made from the tutorials, runs of
-# OpenFOAM commands, and a reader of ASCII OpenFOAM fields.
+# scaledmppic.case: small bed cases made from the tutorials, runs of OpenFOAM
+# commands, and comparisons of their results (the tests and benchmarks).
 # Standard library only. License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
 import math
@@ -8,16 +8,12 @@ import os
 import re
 import shutil
 import subprocess
-import sys
 import time
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(
-    os.path.abspath(__file__))), 'bin'))
-from foamio import (read_internal, read_cloud_field, read_positions,  # noqa
-                    flat, max_rel_diff, time_dirs,
-                    read_dat, read_verdict)
+from . import ROOT
+from .foamio import (read_internal, read_cloud_field, read_positions,  # noqa
+                     flat, max_rel_diff, time_dirs, read_dat, read_verdict)
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TUTORIALS = os.path.join(ROOT, 'tutorials')
 
 

@@ -1,18 +1,13 @@
 # -----------------------------------------------------------------------------
 # The deviation of an n_p sweep (paper Eq. 44) and its noise floor
-# (validation/deviation.py), against values computed by hand.
+# (scaledmppic.deviation), against values computed by hand.
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
 import math
-import os
-import sys
 
 import pytest
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, 'validation'))
-sys.path.insert(0, os.path.join(ROOT, 'bin'))
-import deviation as dv  # noqa: E402
+from scaledmppic import deviation as dv
 
 # three n_p, the reference (smallest n_p) first, at three heights
 PROFILES = [[0.50, 0.40, 0.00],
@@ -67,7 +62,7 @@ def test_bad_input():
 
 
 def test_cost_ratio_at_equal_deviation():
-    import sweepReport
+    from scaledmppic import sweepreport as report
 
     def run(model, n_p, profile, parcels, cost, outcome='ok'):
         return dict(model=model, n_p=n_p, outcome=outcome, parcels=parcels,
@@ -83,9 +78,9 @@ def test_cost_ratio_at_equal_deviation():
             run('similarity', 200, [0.52, 0.40], 4000, 205.0),   # 0.01
             run('similarity', 400, [0.54, 0.42], 2000, 102.0),   # 0.03
             run('similarity', 800, [0.60, 0.40], 1000, 51.0)]    # 0.05
-    devs = {m: sweepReport.sweep.method_deviation(
+    devs = {m: report.sweep.method_deviation(
         [r for r in runs if r['model'] == m]) for m in ('none', 'similarity')}
-    eq = sweepReport.equal_deviation(runs, devs)
+    eq = report.equal_deviation(runs, devs)
     assert eq['classic_n_p'] == 200 and eq['reference_n_p'] == 100
     assert eq['classic_deviation'] == pytest.approx(0.03)
     # the largest n_p that deviates no more than 0.03: 400
@@ -94,14 +89,14 @@ def test_cost_ratio_at_equal_deviation():
     assert eq['classic_floor'] == 0 and eq['within_noise'] == [200, 400]
     assert eq['parcel_ratio'] == pytest.approx(2.0)
     assert eq['time_ratio'] == pytest.approx(200.0/102.0)
-    text = '\n'.join(sweepReport.reading(runs, devs, ['none', 'similarity']))
+    text = '\n'.join(report.reading(runs, devs, ['none', 'similarity']))
     assert '2.0 times fewer parcels' in text
     assert 'n_p 200 classic 0.0300, scaled 0.0100 (scaled less)' in text
     # a scaled method that never deviates as little is said so
     worse = [r if r['model'] == 'none' or r['n_p'] == 100 else
              dict(r, axial=[0.60, 0.30]) for r in runs]
-    devs = {m: sweepReport.sweep.method_deviation(
+    devs = {m: report.sweep.method_deviation(
         [r for r in worse if r['model'] == m]) for m in ('none', 'similarity')}
-    assert sweepReport.equal_deviation(worse, devs)['scaled_n_p'] is None
+    assert report.equal_deviation(worse, devs)['scaled_n_p'] is None
     assert 'deviates more than that at every n_p' in '\n'.join(
-        sweepReport.reading(worse, devs, ['none', 'similarity']))
+        report.reading(worse, devs, ['none', 'similarity']))
