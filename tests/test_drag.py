@@ -121,6 +121,14 @@ def test_zhang_correlation_test_vector(bed):
     hd09 = [hd for a, Re, _, hd in rows if a == 0.9 and Re == 3.0][0]
     assert abs(hd09 - 0.143*(3.0 + 0.019)**0.275/1.376) < 2e-3
     assert [hd for a, _, _, hd in rows if a in (0.5, 0.999)] == [1.0]*10
+    # H_d typed here, evaluated by hand from the published cubics (A, B, C
+    # at eps 0.7: 0.02359, 0.37005, 0.54094), not from the list above
+    typed = {(0.7, 30.0): 0.108648, (0.9, 3.0): 0.141206,
+             (0.95, 300.0): 0.732035, (0.98, 30.0): 0.490913,
+             (0.99, 0.3): 0.123677}
+    for (a, Re), ref in typed.items():
+        hd = [h for x, r, _, h in rows if x == a and r == Re][0]
+        assert abs(hd/ref - 1) < 1e-5, (a, Re, hd, ref)
 
 
 @pytest.mark.quick

@@ -24,8 +24,11 @@ def test_dualCached_equals_dual(tmp_path, ranks):
         fc.run_solver(case, ranks)
     t = fc.latest_time(cached)
     assert t == fc.latest_time(dual) and float(t) > 0
+    # the averaging each run used, as its log says (not as the test set it)
     log = open(tmp_path/'cached'/'log.scaledMPPICFoam').read()
-    assert 'dualCached' in open(tmp_path/'cached'/'constant'/'cloudProperties').read()
+    other = open(tmp_path/'dual'/'log.scaledMPPICFoam').read()
+    assert 'Averaging method dualCached' in log
+    assert 'Averaging method dualCached' not in other
     assert 'FOAM FATAL' not in log
     diffs = compare_runs(cached, dual, t)
     print('%d rank(s): largest difference dualCached/dual %.3g'

@@ -106,8 +106,9 @@ TWENTY = [round(500*8**(i/19.0)) for i in range(20)]
 @pytest.mark.quick
 def test_packing_correction_is_one_over_k_per_parcel(tmp_path, packing, nps):
     """Each parcel's packing correction (explicit: before limiting) under
-    similarity is 1/k of that under none, k from its own n_p; power with
-    m = 1 is similarity. stressGradient continues the stress above a
+    similarity is 1/k of that under none, k from its own n_p, and under
+    power with m = 0.5 it is n_p^(-1/6) of it (computed here, not by the
+    code under test). stressGradient continues the stress above a
     continuation point that depends on k and the step (0.597 for k = 1 at
     2e-4 s on 10 mm cells), so its 1/k is exact where the nodes a parcel's
     correction comes from lie below that point in all three runs: those
@@ -122,6 +123,7 @@ def test_packing_correction_is_one_over_k_per_parcel(tmp_path, packing, nps):
     set_cloud_nparticle(os.path.join(case, t, 'lagrangian', 'kinematicCloud',
                                      'nParticle'), nps)
     out = {}
+    fc.foam_set(case, CLOUD, 'subModels/powerCoeffs/exponent', 0.5)
     for model in ('none', 'similarity', 'power'):
         fc.foam_set(case, CLOUD, 'subModels/scalingModel', model)
         fc.run(['Test-scaledPackingCorrection', '-latestTime'], cwd=case,
@@ -145,16 +147,22 @@ def test_packing_correction_is_one_over_k_per_parcel(tmp_path, packing, nps):
               % len(stars))
         assert "(bin's largest)" in log
         assert 1 < len(stars) <= 16
-    worst = 0.0
+    worst = worst_power = 0.0
     for i in corrected:
         npi, dn, _ = none[i]
-        ds = sim[i][1]
+        ds, dp = sim[i][1], power[i][1]
         k = npi**(1.0/3)
+        f = npi**(-0.5/3.0)
         scale = max(abs(x) for x in dn) or 1.0
         worst = max(worst, max(abs(a/k - b) for a, b in zip(dn, ds))/scale)
-    assert all(power[i][1] == sim[i][1] for i in none)
-    print('largest |dU_none/k - dU_similarity| / |dU_none| = %.3g' % worst)
-    assert worst < 1e-12
+        worst_power = max(worst_power,
+                          max(abs(a*f - b) for a, b in zip(dn, dp))/scale)
+    print('largest |dU_none/k - dU_similarity| / |dU_none| = %.3g, '
+          '|dU_none n_p^(-1/6) - dU_power(0.5)| / |dU_none| = %.3g'
+          % (worst, worst_power))
+    assert worst < 1e-12 and worst_power < 1e-12
+    # and the two scaled runs differ (the exponent reached the code)
+    assert any(power[i][1] != sim[i][1] for i in corrected)
 
 
 # --------------------------------------------------------- physical check

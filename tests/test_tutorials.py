@@ -116,14 +116,14 @@ def test_parallel_agrees_with_serial(tmp_path):
 
 def test_bed1_quick_bubbles(tmp_path):
     """Bed 1 quick at its default n_p, shortened to 3 s with eps_s snapshots
-    every 0.05 s, checked from 1 s by validation/bubblingCheck: a rising
-    region of eps_s < 0.2 holding 3 x 3 cells in at least a quarter of the
-    snapshot pairs; a clear peak of the inlet pressure (0.05 s windows) at
-    1-5 Hz (at least 10 times the spectrum's median, the band holding at
-    least half the power above 0.3 Hz); the bed expanded above its static
-    height and well below the top; every parcel still in the domain; and
-    the gas carrying the bed (the mean inlet pressure within 15% of the
-    bed's weight per area)."""
+    every 0.05 s, checked from 1 s by validation/bubblingCheck: a tracked
+    bubble (a void region holding 3 x 3 cells, paired between snapshots)
+    rising by a cell or more over two pairs in a row in at least a quarter
+    of the snapshot pairs (the check's negative controls are in
+    tests/unit/test_bubbles.py); the bed expanded above its static height
+    and well below the top; every parcel still in the domain; and the gas
+    carrying the bed (the mean inlet pressure within 15% of the bed's
+    weight per area)."""
     case = allrun(tmp_path, 'bubblingBed1', '-quick', '-endTime', '3',
                   '-noPlots', name='bed1',
                   settings={'quick/writeInterval': 0.05}, timeout=1200)
@@ -135,9 +135,8 @@ def test_bed1_quick_bubbles(tmp_path):
     print(out)
     res = json.load(open(report))
     assert res['snapshots'] >= 40
-    assert res['pairs_with_rising_bubble'] >= 0.25*(res['snapshots'] - 1)
-    assert res['peak_to_median_power'] >= 10
-    assert res['band_power_share'] >= 0.5
+    assert res['pairs_with_rising_bubble'] >= 0.25*res['snapshot_pairs']
+    assert res['rise_velocity_median'] > 0.02          # m/s: it moves
     assert res['static_bed_m'] < res['mean_bed_height_m'] < 0.9
     assert rc == 0 and res['bubbling']
     n0 = len(fc.read_cloud_field(os.path.join(

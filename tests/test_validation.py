@@ -30,23 +30,38 @@ def test_reduced_sweep_and_resume(tmp_path):
     _, log = fc.run([ALLRUN] + args, cwd=str(tmp_path), log='log.sweep',
                     timeout=900)
     print(log[-3000:])
-    for f in ('report.md', 'runs.csv', 'stability.csv', 'stability.png',
-              'bed1-quick-profiles.png', 'bed1-quick-deviation.png',
-              'bed1-quick-deviation.csv', 'bed1-quick-speed-accuracy.png'):
-        assert os.path.getsize(os.path.join(out, f)) > 100, f
+    for f in ('stability.png', 'bed1-quick-profiles.png',
+              'bed1-quick-deviation.png', 'bed1-quick-speed-accuracy.png'):
+        with open(os.path.join(out, f), 'rb') as png:
+            assert png.read(8) == b'\x89PNG\r\n\x1a\n', f
+    deviation = list(csv.reader(open(os.path.join(
+        out, 'bed1-quick-deviation.csv'))))
+    assert len(deviation) > 10 and len(deviation[0]) >= 3
     rows = list(csv.DictReader(open(os.path.join(out, 'runs.csv'))))
     assert sorted((r['grid'], float(r['deltaT_s']), int(r['n_p']),
-                   r['simulated_s']) for r in rows) == [
+                   r['end_time_s']) for r in rows) == [
         ('28x200', 5e-4, 2000, '0.4'), ('28x200', 5e-4, 4000, '0.4'),
         ('28x200', 1e-3, 2000, '0.1'), ('28x200', 1e-3, 4000, '0.1'),
         ('56x400', 5e-4, 2000, '0.1'), ('56x400', 5e-4, 4000, '0.1')]
     sweep_rows = [r for r in rows if r['grid'] == '28x200'
-                  and r['simulated_s'] == '0.4']
+                  and r['end_time_s'] == '0.4']
     assert all(r['outcome'] == 'ok' for r in sweep_rows)
     assert [int(r['parcels']) for r in sweep_rows] == [10720, 5360]
+    # the stability runs, as the full sweep found them: ok on the sweep
+    # grid; on the grid refined twice n_p 4000 (phi_1 1.1, a parcel holds
+    # more solid than its cell) is stopped by the guard at once, 2000 runs
+    outcome = {(r['grid'], int(r['n_p']), r['end_time_s']):
+               (r['outcome'], r['simulated_s'], r['reason']) for r in rows}
+    print(outcome)
+    assert outcome[('28x200', 2000, '0.1')][0] == 'ok'
+    assert outcome[('28x200', 4000, '0.1')][0] == 'ok'
+    assert outcome[('56x400', 2000, '0.1')][0] == 'ok'
+    failed, reached, reason = outcome[('56x400', 4000, '0.1')]
+    assert failed == 'failed' and float(reached) < 0.05 and reason
     for r in rows:
-        assert r['outcome'] in ('ok', 'failed', 'crashed')
-        assert float(r['solver_wall_s']) >= 0
+        assert r['outcome'] in ('ok', 'failed')
+        assert float(r['solver_wall_s']) > 0 and int(r['steps']) > 0
+        assert r['side_by_side'] == '1'
     report = open(os.path.join(out, 'report.md')).read()
     for words in ('## Bed 1, quick grid 28x200', 'noise floor',
                   '## Stability map', '### Reading', 'mean axial sigma',
@@ -64,7 +79,9 @@ def test_reduced_sweep_and_resume(tmp_path):
     inside = [i for i, (a, b) in enumerate(zip(r1['axial'], r2['axial']))
               if a > 0.02 or b > 0.02]
     mean = sum(abs(r2['axial'][i] - r1['axial'][i]) for i in inside)/len(inside)
-    assert '| 4000 | 5360 | ok |' in report and ('%.4f' % mean) in report
+    row = [line for line in report.splitlines()
+           if line.startswith('| scaled (similarity) | 4000 | 5360 | ok |')]
+    assert len(row) == 1 and row[0].split('|')[6].strip() == '%.4f' % mean
 
     # interrupted twice: one run lost its result and its times after 0.1 s
     # (killed hard after writing 0.1 s); continued, it is stopped by a

@@ -58,6 +58,7 @@ class Run:
         self.end_time, self.stats_from = end_time, stats_from
         self.sample, self.delta_t = sample, delta_t
         self.want_profiles = profiles    # false: a stability run
+        self.side_by_side = None         # runs of the call (its -jobs)
         self.grid = '%dx%d' % (nx, ny)
         self.case = os.path.join(runs, 'bed%s-%s-%s' % (bed, variant, self.grid),
                                  '%s-np%d%s' % (model, n_p, suffix))
@@ -216,6 +217,9 @@ class Run:
         res['elapsed_s'] = time.time() - started
         res['cpu_s'] = cpu
         res['resumed'] = resumed
+        # what this run shared the machine with (the call that ended it)
+        res['side_by_side'] = self.side_by_side
+        res['cores'] = os.cpu_count()
         with open(self.result_file, 'w') as f:
             json.dump(res, f, indent=1)
         return res

@@ -17,6 +17,31 @@ NAMES = {'none': 'classic (none)', 'similarity': 'scaled (similarity)',
          'power': 'power'}
 
 
+def simulated(r):
+    """The simulated time a run reached: its end time, or the time it
+    failed or crashed at."""
+    if r['outcome'] != 'ok' and r.get('fail_time') is not None:
+        return r['fail_time']
+    return r['end_time']
+
+
+def machine_share(results):
+    """How the runs shared the machine, from their own records (runs of
+    older sweeps did not record it)."""
+    jobs = sorted(set(r.get('side_by_side') for r in results
+                      if r.get('side_by_side')))
+    cores = sorted(set(r.get('cores') for r in results if r.get('cores')))
+    unknown = sum(1 for r in results if not r.get('side_by_side'))
+    parts = []
+    if jobs:
+        parts.append('%s run(s) side by side on %s cores'
+                     % (' or '.join(map(str, jobs)),
+                        ' or '.join(map(str, cores)) or '?'))
+    if unknown:
+        parts.append('%d without a record of what ran beside them' % unknown)
+    return '; '.join(parts)
+
+
 def groups(results):
     """{(bed, variant, grid): [results]}, the sweep's grid first per bed."""
     out = {}
@@ -50,25 +75,28 @@ def write(results, out, settings):
         w = csv.writer(f)
         w.writerow(['bed', 'variant', 'grid', 'model', 'n_p', 'deltaT_s',
                     'parcels', 'outcome', 'fail_time_s', 'reason',
-                    'simulated_s', 'steps', 'solver_wall_s',
-                    'wall_per_simulated_s', 'cpu_s', 'resumed'])
+                    'end_time_s', 'simulated_s', 'steps', 'solver_wall_s',
+                    'wall_per_simulated_s', 'cpu_s', 'resumed',
+                    'side_by_side'])
         for r in sorted(results, key=lambda r: (r['bed'], cells(r['grid']),
                                                 r['model'], r['delta_t'],
                                                 r['n_p'])):
             w.writerow([r['bed'], r['variant'], r['grid'], r['model'], r['n_p'],
                         r['delta_t'], r['parcels'], r['outcome'],
                         r['fail_time'], r['reason'],
-                        r['end_time'], r['steps'], round(r['wall_s'], 1),
+                        r['end_time'], simulated(r), r['steps'],
+                        round(r['wall_s'], 1),
                         r['wall_per_simulated_s'] and
                         round(r['wall_per_simulated_s'], 2),
-                        round(r['cpu_s'], 1), r['resumed']])
+                        round(r['cpu_s'], 1), r['resumed'],
+                        r.get('side_by_side', '')])
 
     lines = ['# Validation: n_p sweeps of the bubbling beds', '',
-             'Made by `validation/Allrun` on %s, %s cores, %d run(s) side by '
-             'side, %d rank(s) each; %s variant. Every figure below is what '
-             'these runs measured.' % (datetime.date.today().isoformat(),
-                                       settings['cores'], settings['jobs'],
-                                       settings['ranks'], settings['variant']),
+             'Written by `validation/Allrun` on %s from %d runs (%s), %d '
+             'rank(s) each; %s variant. Every figure below is what these runs '
+             'measured.' % (datetime.date.today().isoformat(), len(results),
+                            machine_share(results), settings['ranks'],
+                            settings['variant']),
              '']
     for (bed, variant), grid in sorted(sweep_grid.items()):
         runs = [r for r in g[(bed, variant, grid)] if r['role'] == 'sweep']
@@ -346,7 +374,7 @@ def stability(plt, results, models, out):
         for r in rows:
             w.writerow([r['bed'], r['grid'], r['model'], r['delta_t'], r['n_p'],
                         r['outcome'], r['fail_time'], r['reason'],
-                        r['end_time']])
+                        simulated(r)])
     beds = sorted(set(r['bed'] for r in results))
     rows_per_bed = max(len(set((r['grid'], r['model'], r['delta_t'])
                                for r in results if r['bed'] == b))
@@ -356,7 +384,7 @@ def stability(plt, results, models, out):
                              squeeze=False)
     lines = ['## Stability map', '',
              '| bed | grid | method | deltaT (s) | ok at n_p | failed (n_p: '
-             'outcome at s) | simulated (s) |',
+             'outcome at s) | run to (s) |',
              '|---|---|---|---|---|---|---|']
     for ax, bed in zip(axes[0], beds):
         grids = sorted(set(r['grid'] for r in results if r['bed'] == bed),

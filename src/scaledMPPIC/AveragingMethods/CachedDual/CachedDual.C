@@ -18,6 +18,15 @@ License
 #include "CachedDual.H"
 #include "coupledPointPatchField.H"
 
+// * * * * * * * * * * * * * * * Local Data  * * * * * * * * * * * * * * * //
+
+namespace
+{
+    // Whether the log has said that this averaging is in use: once a run,
+    // so that a user (and a test) can see what the case selected
+    bool cachedDualAnnounced = false;
+}
+
 // * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * * //
 
 template<class Type>
@@ -43,7 +52,14 @@ Foam::AveragingMethods::CachedDual<Type>::CachedDual
     volumeDual_(dualMeshVolumes::New(mesh).volumeDual()),
     dataCell_(FieldField<Field, Type>::operator[](0)),
     dataDual_(FieldField<Field, Type>::operator[](1))
-{}
+{
+    if (!cachedDualAnnounced)
+    {
+        cachedDualAnnounced = true;
+        Info<< "Averaging method dualCached: OpenFOAM's dual averaging with"
+            << " the dual-mesh volumes computed once" << endl;
+    }
+}
 
 
 template<class Type>

@@ -1,0 +1,117 @@
+# -----------------------------------------------------------------------------
+# The bubbling check (scaledmppic.bubbles, validation/bubblingCheck) on
+# synthetic snapshots: it must reject a bed at rest, a noisy bed whose voids
+# come and go at random, a void that stays put with a flickering edge, and
+# void strips along the walls, and accept a bubble that rises. (The real bed
+# 1 quick run is accepted in tests/test_tutorials.py.)
+# License: GPL-3.0-or-later (see LICENSE)
+# -----------------------------------------------------------------------------
+import numpy as np
+
+from scaledmppic import bubbles
+
+NX, NY, BED = 28, 100, 60       # the quick grid's width, a bed of 60 rows
+
+
+def bed(rng=None, noise=0.0):
+    g = np.zeros((NY, NX))
+    g[:BED, :] = 0.55
+    if rng is not None:
+        g[:BED, :] += noise*rng.standard_normal((BED, NX))
+    return np.clip(g, 0, 0.64)
+
+
+def void(g, row, col, size):
+    g[row:row + size, col:col + size] = 0.05
+    return g
+
+
+def test_a_bed_at_rest_does_not_bubble():
+    res = bubbles.track([bed() for _ in range(40)])
+    assert res['snapshots_with_bubbles'] == 0 and not res['bubbling']
+
+
+def test_a_bed_without_a_surface_has_no_bubble():
+    """No row above eps_s 0.2: no bed, not one domain-sized bubble."""
+    assert bubbles.find_bubbles(np.full((NY, NX), 0.1)) == []
+
+
+def test_random_voids_do_not_bubble():
+    """Noise (eps_s 0.55 +- 0.1) and three 4 x 4 voids a snapshot at random
+    places: they meet a void above them by chance, not twice in a row."""
+    rng = np.random.default_rng(7)
+    verdicts = []
+    for draw in range(20):
+        snaps = []
+        for _ in range(41):
+            g = bed(rng, 0.1)
+            for _ in range(3):
+                void(g, rng.integers(0, BED - 8), rng.integers(0, NX - 4), 4)
+            snaps.append(g)
+        res = bubbles.track(snaps)
+        assert res['snapshots_with_bubbles'] > 30     # voids were found
+        verdicts.append(res['bubbling'])
+    assert not any(verdicts), verdicts
+
+
+def test_a_void_that_stays_put_does_not_bubble():
+    """A 5 x 5 void at mid-bed whose edge cells flicker (each edge cell of
+    a 7 x 7 frame void at random half the time)."""
+    rng = np.random.default_rng(3)
+    snaps = []
+    for _ in range(41):
+        g = void(bed(rng, 0.05), 28, 10, 5)
+        frame = np.zeros((7, 7), bool)
+        frame[[0, -1], :] = frame[:, [0, -1]] = True
+        flick = frame & (rng.random((7, 7)) < 0.5)
+        g[27:34, 9:16][flick] = 0.05
+        snaps.append(g)
+    res = bubbles.track(snaps)
+    assert res['snapshots_with_bubbles'] == 41
+    assert not res['bubbling'] and res['pairs_with_rising_bubble'] <= 4
+
+
+def test_strips_along_the_walls_are_not_bubbles():
+    for col, width in ((0, 1), (0, 2), (NX - 1, 1), (NX - 2, 2)):
+        g = bed()
+        g[10:40, col:col + width] = 0.05
+        assert bubbles.find_bubbles(g) == [], (col, width)
+    # a void three cells wide against the right wall is one
+    g = bed()
+    g[10:16, NX - 3:] = 0.05
+    assert len(bubbles.find_bubbles(g)) == 1
+
+
+def test_rising_bubbles_bubble():
+    """A 5 x 5 bubble rising 2 cells per snapshot from the bottom to the
+    surface, a new one formed when it erupts, in a noisy bed."""
+    rng = np.random.default_rng(5)
+    snaps = []
+    for k in range(41):
+        row = 2 + (2*k) % (BED - 10)
+        snaps.append(void(bed(rng, 0.05), row, 12, 5))
+    res = bubbles.track(snaps, dt=0.05, cell=0.005)
+    print(res)
+    assert res['bubbling'] and res['pairs_with_rising_bubble'] >= 30
+    assert abs(res['rise_velocity_median'] - 2*0.005/0.05) < 1e-9
+    assert abs(res['bubble_diameter_median']
+               - np.sqrt(4*25/np.pi)*0.005) < 1e-9
+    assert res['rising_share_central_half'] == 1.0
+
+
+def test_red_noise_has_no_1_to_5_hz_peak():
+    """AR(1) noise of a 0.15 s memory sampled every 0.05 s has most of its
+    power at 1-5 Hz in a short window: against red noise it is no peak; a
+    2 Hz oscillation in it is."""
+    rng = np.random.default_rng(11)
+    n, dt = 200, 0.05
+    phi = np.exp(-dt/0.15)
+    x = np.zeros(n)
+    for k in range(1, n):
+        x[k] = phi*x[k - 1] + rng.standard_normal()
+    share, p95, _ = bubbles.red_noise_test(x, dt, draws=200)
+    assert share < p95
+    t = np.arange(n)*dt
+    share, p95, p = bubbles.red_noise_test(x + 3*np.sin(2*np.pi*2*t), dt,
+                                           draws=200)
+    assert share > p95 and p < 0.05
