@@ -17,13 +17,17 @@ import pytest
 from scaledmppic import case as fc
 
 
-def allrun(tmp_path, bed, *args, name='case', settings=None, timeout=900):
-    """The tutorial copied, its system/caseSettings edited ({entry: value}),
-    and its Allrun run with args."""
+def allrun(tmp_path, bed, *args, name='case', settings=None, seed=None,
+           timeout=900):
+    """The tutorial copied, its system/caseSettings edited ({entry: value})
+    and its packed bed's seed set (if given), and its Allrun run with
+    args."""
     case = str(tmp_path/name)
     shutil.copytree(os.path.join(fc.TUTORIALS, bed), case)
     for entry, value in (settings or {}).items():
         fc.foam_set(case, 'system/caseSettings', entry, value)
+    if seed is not None:
+        fc.foam_set(case, 'system/packedBedDict', 'seed', seed)
     fc.run(['./Allrun'] + list(args), cwd=case, log='log.Allrun',
            timeout=timeout)
     return case
@@ -85,33 +89,44 @@ def test_allrun_time_step_option(tmp_path):
 
 def test_parallel_agrees_with_serial(tmp_path):
     """2 METIS ranks against 1 on bed 1 (quick grid, 0.4 s, averages over
-    the last 0.2 s): the same parcels and mass; the time-averaged axial
-    profile within an rms of 0.02 in eps_s (and 0.15 at any height). The runs are not bitwise equal: the
-    ranks sum the dual averages and the linear solvers in another order,
-    and parcel noise grows any round-off difference. Measured with the
-    tutorial's settings (dual solids fraction, stressGradient, n_p 1000):
-    rms 0.0056, largest 0.022; with the explicit model at n_p 2000: rms
-    0.0045, largest 0.016; with the cell solids fraction: rms 0.011 to
-    0.013, largest 0.044 to 0.079 (at the bed surface, where eps_s falls
-    steeply)."""
+    the last 0.2 s): the same parcels and mass, and a time-averaged axial
+    profile no further from the serial one than the serial run's from a
+    serial run of another initial bed (packedBed seed 2): the runs are not
+    bitwise equal (the ranks sum the dual averages and the linear solvers
+    in another order, and parcel noise grows any round-off difference), so
+    the tolerance is the spread that the bed's own chaos gives, measured in
+    the test, twice over (one draw of each: a ratio of 1 is the expected
+    value, not a bound). Measured: 2 ranks rms 0.0051, largest 0.0254;
+    another initial bed rms 0.0061, largest 0.0237 (ratios 0.84 and 1.07;
+    the earlier fixed bounds, 0.02 and 0.15, were 4 and 6 times the
+    difference)."""
     serial = allrun(tmp_path, 'bubblingBed1', '-endTime', '0.4', '-noPlots',
                     name='serial')
     par = allrun(tmp_path, 'bubblingBed1', '-endTime', '0.4', '-noPlots',
                  '-ranks', '2', name='parallel')
-    fc.run(['bedProfiles'], cwd=serial)
-    fc.run(['bedProfiles'], cwd=par)
+    other = allrun(tmp_path, 'bubblingBed1', '-endTime', '0.4', '-noPlots',
+                   name='seed2', seed=2)
+    for case in (serial, par, other):
+        fc.run(['bedProfiles'], cwd=case)
     t = fc.latest_time(serial)
     assert fc.latest_time(par) == t
     n1, m1 = fc.cloud_mass(os.path.join(serial, t))
     n2, m2 = fc.cloud_mass(os.path.join(par, t))
     assert n1 == n2 and abs(m1 - m2) <= 1e-12*m1
-    _, a1 = read_csv(os.path.join(serial, 'profiles', 'axial.csv'))
-    _, a2 = read_csv(os.path.join(par, 'profiles', 'axial.csv'))
-    diff = max(abs(x[1] - y[1]) for x, y in zip(a1, a2))
-    rms = math.sqrt(sum((x[1] - y[1])**2 for x, y in zip(a1, a2))/len(a1))
-    print('axial eps_s profile, 2 ranks against 1: largest difference %.4f,'
-          ' rms %.4f' % (diff, rms))
-    assert rms < 0.02 and diff < 0.15
+
+    def differences(a, b):
+        _, pa = read_csv(os.path.join(a, 'profiles', 'axial.csv'))
+        _, pb = read_csv(os.path.join(b, 'profiles', 'axial.csv'))
+        d = [x[1] - y[1] for x, y in zip(pa, pb)]
+        return (math.sqrt(sum(x*x for x in d)/len(d)),
+                max(abs(x) for x in d))
+    rms, diff = differences(serial, par)
+    rms_seed, diff_seed = differences(serial, other)
+    print('axial eps_s profile against the serial run: 2 ranks rms %.4f, '
+          'largest %.4f; another initial bed rms %.4f, largest %.4f'
+          % (rms, diff, rms_seed, diff_seed))
+    assert rms_seed > 0                     # the seed changed the bed
+    assert rms <= 2*rms_seed and diff <= 2*diff_seed
 
 
 def test_bed1_quick_bubbles(tmp_path):
