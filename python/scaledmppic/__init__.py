@@ -9,8 +9,10 @@
 #   deviation     the deviation of profiles (paper Eq. 44) and noise floors
 #   sweep         one run of the sweep: make, run, stop, continue, measure
 #   sweepreport   CSV tables, charts and report.md of a sweep
+#   bubbles       bubbles found and tracked in eps_s snapshots (bubblingCheck)
 #   profiling     attribution of perf samples to the solver's phases
 #   case          small bed cases from the tutorials, running and comparing
+#   benchmarkcases  the cases of validation/benchmark and profileBreakdown
 #
 # The command-line tools (bin/, validation/) and the tests put the folder
 # above this one on sys.path (one line each) and import the package.
