@@ -65,6 +65,26 @@ def test_stock_tutorial_with_one_line_equals_stock(tmp_path, name):
     assert max(diffs.values()) == 0, diffs
 
 
+def injection_channel_stopped_on_courant(dest, solver):
+    """OpenFOAM's injectionChannel (4 steps) with our guard, run by solver
+    (ours with the added scalingModel line): it must stop with the Courant
+    diagnosis at 0.0002 s, not with a signal. Returns the case and the
+    solver's output."""
+    case, _ = stock_tutorial('injectionChannel', dest, steps=4)
+    if solver == 'scaledMPPICFoam':
+        add_scaling_none(case)
+    add_guard(case)
+    rc, out = fc.run([solver], cwd=case, check=False, log='log.' + solver,
+                     timeout=600)
+    err = out[out.find('FOAM FATAL'):]
+    print(err[:600])
+    assert not any(c in out for c in ('sigFpe', 'printStack'))
+    assert rc != 0
+    assert re.search(r'The run diverged at time 0.0002: the gas Courant'
+                     r' number \S+ exceeds maxCourant 10', err)
+    return case, out
+
+
 def test_stock_injection_channel_is_an_open_system(tmp_path):
     """OpenFOAM's injectionChannel injects parcels at two inlets and lets
     them leave through patches declared escape. Our guard stopped it in its
@@ -74,18 +94,8 @@ def test_stock_injection_channel_is_an_open_system(tmp_path):
     with the Courant diagnosis, not a signal and not on the mass, and the
     escaped mass its status line shows must be OpenFOAM's own count for the
     escape patches (its parcel-fate line)."""
-    case, end = stock_tutorial('injectionChannel', str(tmp_path/'ours'),
-                               steps=4)
-    add_scaling_none(case)
-    add_guard(case)
-    rc, out = fc.run(['scaledMPPICFoam'], cwd=case, check=False,
-                     log='log.scaledMPPICFoam', timeout=600)
-    err = out[out.find('FOAM FATAL'):]
-    print(err[:600])
-    assert not any(c in out for c in ('sigFpe', 'printStack'))
-    assert rc != 0
-    assert re.search(r'The run diverged at time 0.0002: the gas Courant'
-                     r' number \S+ exceeds maxCourant 10', err)
+    case, out = injection_channel_stopped_on_courant(
+        str(tmp_path/'ours'), 'scaledMPPICFoam')
     ours = fc.read_dat(case, 'divergenceGuard')['escapedMass']
     theirs = [float(x) for x in re.findall(
         r'Parcel fate: patch lowerInlet\|upperInlet\|outlet \(number, mass\)'
@@ -102,17 +112,8 @@ def test_guard_in_the_stock_solver(tmp_path):
     Courant diagnosis and its verdict, as in ours (the stock cloud has no
     escape sum: the mass check counts what left as lost, but the Courant
     number stops the run first)."""
-    case, end = stock_tutorial('injectionChannel', str(tmp_path/'stock'),
-                               steps=4)
-    add_guard(case)
-    rc, out = fc.run(['MPPICFoam'], cwd=case, check=False,
-                     log='log.MPPICFoam', timeout=600)
-    err = out[out.find('FOAM FATAL'):]
-    print(err[:600])
-    assert not any(c in out for c in ('sigFpe', 'printStack'))
-    assert rc != 0
-    assert re.search(r'The run diverged at time 0.0002: the gas Courant'
-                     r' number \S+ exceeds maxCourant 10', err)
+    case, _ = injection_channel_stopped_on_courant(str(tmp_path/'stock'),
+                                                   'MPPICFoam')
     verdict = fc.read_verdict(case)
     assert verdict['outcome'] == 'failed' and verdict['check'] == 'Courant'
 
