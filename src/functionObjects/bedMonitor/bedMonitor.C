@@ -50,6 +50,9 @@ Foam::functionObjects::bedMonitor::bedMonitor
     alphaName_("alpha"),
     phiName_("phi"),
     bedThreshold_(0.1),
+    geometrySet_(false),
+    up_(Zero),
+    bottom_(0),
     clock_(),
     startTime_(runTime.value()),
     endTime_(runTime.endTime().value()),
@@ -106,19 +109,26 @@ bool Foam::functionObjects::bedMonitor::execute()
     const surfaceScalarField& phi = lookupObject<surfaceScalarField>(phiName_);
     const kinematicCloud& cloud = lookupObject<kinematicCloud>(cloudName_);
 
-    // Up: against gravity, if the run has one (OpenFOAM's solvers keep g
-    // in the Time's registry, meshObjects::gravity)
-    const auto* g = findObject<uniformDimensionedVectorField>("g");
-    if (!g)
+    // Up and the mesh's lowest point along it: once (again only if the
+    // mesh moves), not a pass over the points and a reduction every step
+    if (!geometrySet_ || mesh_.moving())
     {
-        g = time_.findObject<uniformDimensionedVectorField>("g");
+        // against gravity, if the run has one (OpenFOAM's solvers keep g
+        // in the Time's registry, meshObjects::gravity)
+        const auto* g = findObject<uniformDimensionedVectorField>("g");
+        if (!g)
+        {
+            g = time_.findObject<uniformDimensionedVectorField>("g");
+        }
+        up_ =
+            (g && mag(g->value()) > 0)
+          ? vector(-g->value()/mag(g->value()))
+          : vector(0, 0, 1);
+        bottom_ = gMin(mesh_.points() & up_);
+        geometrySet_ = true;
     }
-    const vector up =
-        (g && mag(g->value()) > 0)
-      ? vector(-g->value()/mag(g->value()))
-      : vector(0, 0, 1);
+    const vector& up = up_;
 
-    const scalar bottom = gMin(mesh_.points() & up);
     scalar top = -GREAT;
     forAll(alpha, celli)
     {
@@ -130,7 +140,7 @@ bool Foam::functionObjects::bedMonitor::execute()
     reduce(top, maxOp<scalar>());
 
     parcels_ = returnReduce(cloud.nParcels(), sumOp<label>());
-    bedHeight_ = (top > -GREAT) ? top - bottom : 0;
+    bedHeight_ = (top > -GREAT) ? top - bottom_ : 0;
     Co_ = gasCourantNumber(phi);
 
     // stopAt writeNow moves Time's end time out of reach: then against the

@@ -87,6 +87,11 @@ class bedMonitor
         word phiName_;
         scalar bedThreshold_;
 
+        //- Up (-g/|g|) and the lowest point of the mesh along it, once
+        bool geometrySet_;
+        vector up_;
+        scalar bottom_;
+
         //- Wall clock since the start of this run
         clockTime clock_;
 
