@@ -147,6 +147,26 @@ BROKEN = {
                               'alphaLinear', 0.58),
         ['scaledMPPICFoam'], ['alphaLinear', 'maxStressCourant',
                               'stressGradientCoeffs']),
+    'deltaT-zero': (
+        lambda c: fc.foam_set(c, CONTROL, 'deltaT', 0),
+        ['scaledMPPICFoam'], ['deltaT 0', 'controlDict', 'positive, finite']),
+    'endTime-before-start': (
+        lambda c: fc.foam_set(c, CONTROL, 'endTime', -1),
+        ['scaledMPPICFoam'], ['endTime -1', 'controlDict',
+                              'before the start time 0']),
+    'writeInterval-zero': (
+        lambda c: fc.foam_set(c, CONTROL, 'writeInterval', 0),
+        ['scaledMPPICFoam'], ['writeInterval 0', 'controlDict',
+                              'positive, finite']),
+    'alphaExact-above-alphaPacked': (
+        lambda c: fc.foam_set(c, CLOUD, 'subModels/stressGradientCoeffs/'
+                              'alphaExact', 0.7),
+        ['scaledMPPICFoam'], ['alphaExact 0.7', 'alphaPacked = 0.6',
+                              'stressGradientCoeffs']),
+    'maxParcelCo-zero': (
+        lambda c: fc.foam_set(c, CONTROL, 'maxParcelCo', 0),
+        ['scaledMPPICFoam'], ['maxParcelCo 0', 'controlDict',
+                              'positive, finite']),
     'unknown-averagingMethod': (
         lambda c: fc.foam_set(c, CLOUD, 'solution/averagingMethod', 'smooth'),
         ['scaledMPPICFoam'], ['smooth', 'dualCached', 'basic'], 'aborts'),

@@ -86,13 +86,15 @@ def make_bed(dest, tutorial='bubblingBed1', nx=14, ny=40, height=0.4,
              cloud=None, ascii=True):
     """A small bed case from a tutorial, meshed and with its initial parcels.
 
+    The step is fixed at delta_t (settings={'adjustTimeStep': 'yes'}: the
+    adaptive step, delta_t the first step);
     settings: extra {entry: value} for system/caseSettings;
     cloud: {entry: value} for constant/cloudProperties (foamDictionary paths).
     """
     shutil.copytree(os.path.join(TUTORIALS, tutorial), dest)
     shutil.copytree(os.path.join(dest, '0.orig'), os.path.join(dest, '0'))
     s = dict(nx=nx, ny=ny, height=height, endTime=end_time, deltaT=delta_t,
-             writeInterval=write_interval or end_time)
+             writeInterval=write_interval or end_time, adjustTimeStep='no')
     s.update(settings or {})
     for k, v in s.items():
         foam_set(dest, 'system/caseSettings', k, v)

@@ -67,9 +67,9 @@ class Run:
         self.finished = threading.Event()
 
     def label(self):
-        return 'bed %s %s %s %s n_p %d deltaT %g' % (
+        return 'bed %s %s %s %s n_p %d deltaT %s' % (
             self.bed, self.variant, self.grid, self.model, self.n_p,
-            self.delta_t)
+            'adaptive' if self.delta_t is None else '%g' % self.delta_t)
 
     def done(self):
         return os.path.exists(self.result_file)
@@ -93,9 +93,15 @@ class Run:
                            ('endTime', self.end_time),
                            ('statsStart', self.stats_from),
                            ('writeInterval', self.sample)):
+            if value is None:       # deltaT: the variant's first step
+                continue
             subprocess.run(['foamDictionary', '-entry', '%s/%s' % (self.variant, key),
                             '-set', str(value), settings], check=True,
                            stdout=subprocess.DEVNULL)
+        # a given step is fixed; None: the tutorial's adaptive step
+        subprocess.run(['foamDictionary', '-entry', 'adjustTimeStep', '-set',
+                        'yes' if self.delta_t is None else 'no', settings],
+                       check=True, stdout=subprocess.DEVNULL)
 
     def _shell(self, command, log):
         """Run command in the case with bash, appending to log; returns the

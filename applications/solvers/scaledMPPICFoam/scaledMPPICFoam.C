@@ -38,6 +38,8 @@ Description
     written, where no function object is called). Run control and
     diagnostics are function objects (libscaledMPPICFunctionObjects:
     divergenceGuard, bedMonitor) under functions in system/controlDict.
+    With adjustTimeStep yes the step follows the gas and parcel Courant
+    numbers and the packing model's limit (cloudTimeStep).
 
 Usage
     scaledMPPICFoam [-cloud name] [-parallel]
@@ -51,6 +53,8 @@ Usage
 #include "basicScaledMPPICCloud.H"
 #include "gasCourantNumber.H"
 #include "writeInProgress.H"
+#include "cloudTimeStep.H"
+#include "checkTimeControls.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -77,10 +81,13 @@ int main(int argc, char *argv[])
     // that startFrom latestTime restarts from the last complete one
     writeInProgress::recover(args);
 
+    // deltaT and writeInterval before Time divides by them
+    checkTimeControls(args);
+
     #include "createTime.H"
+    checkTimeControls(runTime);
     #include "createMesh.H"
     #include "createControl.H"
-    #include "createTimeControls.H"
     #include "createFields.H"
     #include "initContinuityErrs.H"
 
@@ -99,6 +106,9 @@ int main(int argc, char *argv[])
     // Marks the writes in progress
     writeInProgress writes(runTime);
 
+    // The step: fixed, or adapted to the gas, the parcels and the packing
+    cloudTimeStep<basicScaledMPPICCloud> timeStep(runTime, kinematicCloud, phic);
+
     // On a restart the cloud holds parcels already: keep the gas volume
     // fraction they give as the old-time value of the first step (the
     // stock solver's first step sees ddt(alpha) = 0, so a restarted run
@@ -116,9 +126,8 @@ int main(int argc, char *argv[])
         // The previous write time, function objects included, is complete
         writes.done();
 
-        #include "readTimeControls.H"
         #include "gasCourantNo.H"
-        #include "setDeltaT.H"
+        timeStep.update(CoNum);
 
         ++runTime;
 

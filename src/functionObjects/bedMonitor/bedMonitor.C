@@ -72,6 +72,7 @@ Foam::functionObjects::bedMonitor::bedMonitor
         writeTabbed(os, "parcels");
         writeTabbed(os, "bedHeight");
         writeTabbed(os, "Courant");
+        writeTabbed(os, "deltaT");
         writeTabbed(os, "wallTime");
         writeTabbed(os, "timeLeft");
         os  << endl;
@@ -160,6 +161,7 @@ bool Foam::functionObjects::bedMonitor::execute()
         << " s (" << label(100*done/max(done + todo, SMALL) + 0.5) << "%)"
         << ", parcels " << parcels_
         << ", bed " << bedHeight_ << " m"
+        << ", dt " << time_.deltaTValue()
         << ", Co max " << Co_
         << ", wall " << label(wall_) << " s";
     if (toEndTime)
@@ -184,6 +186,7 @@ bool Foam::functionObjects::bedMonitor::write()
         os  << token::TAB << parcels_
             << token::TAB << bedHeight_
             << token::TAB << Co_
+            << token::TAB << time_.deltaTValue()
             << token::TAB << wall_
             << token::TAB << left_
             << endl;

@@ -24,15 +24,15 @@ Description
     step one log line
 
         Progress: t = 0.25 / 1 s (25%), parcels 2104, bed 0.0762 m,
-        Co max 0.31, wall 41 s, left 123 s
+        dt 0.001, Co max 0.31, wall 41 s, left 123 s
 
     and one row of postProcessing/<name>/<startTime>/bedMonitor.dat with
     the same figures (at the function object's writeControl: every step by
     default). The bed height is that of the highest cell centre where the
     solids fraction 1 - alpha exceeds 0.1, above the lowest point of the
     mesh, along -g; the Courant number is that of the gas flux
-    (gasCourantNumber); the time left is extrapolated from the wall time
-    of this run so far. After stopAt writeNow (a controlDict edit or the
+    (gasCourantNumber) over the step dt just taken; the time left is
+    extrapolated from the wall time of this run so far. After stopAt writeNow (a controlDict edit or the
     stopAtWriteNow signal) the line says that the run is stopping.
 
 Usage

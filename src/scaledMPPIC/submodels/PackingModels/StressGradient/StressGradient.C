@@ -33,6 +33,8 @@ Foam::PackingModels::StressGradient<CloudType>::StressGradient
     PackingModel<CloudType>(dict, owner, typeName),
     maxStressCourant_(0),
     cellSize_(smallestSolvedCellSize(owner.mesh())),
+    alphaExact_(0),
+    maxDeltaT_(VGREAT),
     slope_(0),
     factors_(),
     binned_(false),
@@ -67,9 +69,21 @@ Foam::PackingModels::StressGradient<CloudType>::StressGradient
             << " (0, 1]" << exit(FatalIOError);
     }
 
+    const scalar alphaPacked = stressDict.get<scalar>("alphaPacked");
+    alphaExact_ = coeffs.getOrDefault<scalar>("alphaExact", alphaPacked - 0.02);
+    if (!(alphaExact_ > 0 && alphaExact_ < alphaPacked))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << setprecision(6) << "alphaExact " << alphaExact_
+            << ": the solids fraction up to which the adaptive step keeps"
+            << " the stress exact must lie in (0, alphaPacked = "
+            << alphaPacked << ")" << exit(FatalIOError);
+    }
+
     Info<< "    stressGradient: stress continued where c deltaT/h reaches "
         << maxStressCourant_ << ", h = " << cellSize_ << " m (smallest cell"
-        << " in the solved directions)" << endl;
+        << " in the solved directions); an adaptive step keeps it exact up"
+        << " to eps_s " << alphaExact_ << endl;
 }
 
 
@@ -82,6 +96,8 @@ Foam::PackingModels::StressGradient<CloudType>::StressGradient
     PackingModel<CloudType>(cm),
     maxStressCourant_(cm.maxStressCourant_),
     cellSize_(cm.cellSize_),
+    alphaExact_(cm.alphaExact_),
+    maxDeltaT_(cm.maxDeltaT_),
     slope_(cm.slope_),
     factors_(cm.factors_),
     binned_(cm.binned_),
@@ -191,7 +207,12 @@ void Foam::PackingModels::StressGradient<CloudType>::logContinuation
     const scalar deltaT
 )
 {
-    if (deltaT == loggedDeltaT_ && factors_ == loggedFactors_)
+    // An adaptive step changes a little every step: log a change of 10%
+    if
+    (
+        mag(deltaT - loggedDeltaT_) <= 0.1*loggedDeltaT_
+     && factors_ == loggedFactors_
+    )
     {
         return;
     }
@@ -199,7 +220,9 @@ void Foam::PackingModels::StressGradient<CloudType>::logContinuation
     loggedFactors_ = factors_;
 
     Info<< "    stressGradient: deltaT " << deltaT << ", slope above the"
-        << " continuation rho_p (Co h/deltaT)^2 = " << slope_ << nl;
+        << " continuation rho_p (Co h/deltaT)^2 = " << slope_
+        << "; exact up to eps_s " << alphaExact_ << " below deltaT "
+        << maxDeltaT_ << nl;
     forAll(factors_, i)
     {
         Info<< "        1/k^m " << factors_[i]
@@ -303,6 +326,18 @@ void Foam::PackingModels::StressGradient<CloudType>::cacheFields
     reduce(rhoMin, minOp<scalar>());
     const scalar deltaT = cloud.db().time().deltaTValue();
     slope_ = rhoMin*sqr(maxStressCourant_*cellSize_/deltaT);
+
+    // The step at which the least scaled parcels' continuation point is
+    // alphaExact: c = sqrt(f dtau/dalpha/rho_p) there
+    {
+        const scalarField one(1, 1.0), zero(1, 0.0);
+        const scalar dTau = this->particleStressModel_->dTaudTheta
+        (
+            scalarField(1, alphaExact_), one, zero
+        )()[0];
+        const scalar c = sqrt(max(factors_) * dTau/rhoMin);
+        maxDeltaT_ = (c > VSMALL) ? maxStressCourant_*cellSize_/c : VGREAT;
+    }
 
     alphaStar_.setSize(factors_.size());
     stressAverage_.setSize(factors_.size());

@@ -87,6 +87,8 @@ Usage
                 eps         1.0e-7;
             }
             maxStressCourant 0.5;   // c deltaT/h of the stress waves, (0, 1]
+            alphaExact  0.58;       // adaptive step: Eq. 26 exact up to here
+                                    // (default alphaPacked - 0.02)
         }
     }
     \endverbatim
@@ -100,6 +102,7 @@ SourceFiles
 #define StressGradient_H
 
 #include "PackingModel.H"
+#include "packingStepLimit.H"
 #include "AveragingMethod.H"
 #include "PtrList.H"
 
@@ -113,7 +116,8 @@ namespace PackingModels
 template<class CloudType>
 class StressGradient
 :
-    public PackingModel<CloudType>
+    public PackingModel<CloudType>,
+    public packingStepLimit
 {
     // Private data
 
@@ -122,6 +126,14 @@ class StressGradient
 
         //- The smallest cell size of the mesh in its solved directions
         scalar cellSize_;
+
+        //- The solids fraction up to which the adaptive step keeps the
+        //  stress exact
+        scalar alphaExact_;
+
+        //- The step at which the largest factor's continuation point is
+        //  alphaExact (VGREAT before the first step with parcels)
+        scalar maxDeltaT_;
 
         //- The slope of the continued stress, rho_p (Co h/deltaT)^2
         scalar slope_;
@@ -232,6 +244,20 @@ public:
         scalar continuationPoint(const scalar factor) const
         {
             return alphaStar_[factorIndex(factor)];
+        }
+
+        //- The solids fraction up to which the adaptive step keeps the
+        //  stress exact
+        scalar alphaExact() const
+        {
+            return alphaExact_;
+        }
+
+        //- The largest step at which every parcel's stress is exact up to
+        //  alphaExact (packingStepLimit)
+        virtual scalar maxDeltaT() const
+        {
+            return maxDeltaT_;
         }
 
         //- Compute (store true) or free (false) the stress fields

@@ -1,0 +1,140 @@
+# -----------------------------------------------------------------------------
+# The adaptive time step (adjustTimeStep yes, cloudTimeStep): on small beds
+# (14 x 40 cells of 10 mm, fc.make_bed) built so that one limit binds, the
+# step follows that limit: the gas Courant number (a 3 m/s inlet), the
+# parcels' Courant number (dilute parcels falling in still gas), the packing
+# stress (a bed settling without gas: stressGradient's step at which its
+# stress is Eq. 26's up to alphaExact) or maxDeltaT. The step never exceeds
+# what a limit allows, and writes land on the write times. A 3 m/s inlet
+# that the guard stops at a fixed step runs with the adaptive one.
+# Figures from postProcessing/cloudTimeStep (the solver's table).
+# License: GPL-3.0-or-later (see LICENSE)
+# -----------------------------------------------------------------------------
+import math
+
+import pytest
+
+from scaledmppic import case as fc
+from scaledmppic.foamio import read_dat, read_verdict, time_dirs
+
+CONTROL = 'system/controlDict'
+LIMIT = dict(gas=0, parcel=1, packing=2, maxDeltaT=3)
+# No packing limit in the way of the others: alphaExact far below packing
+# (HarrisCrighton's slope at 0.3 allows 0.08 s on these cells)
+LOOSE = {'subModels/stressGradientCoeffs/alphaExact': 0.3}
+
+
+def adaptive_bed(path, settings, control, cloud=None, **kw):
+    s = {'adjustTimeStep': 'yes'}
+    s.update(settings)
+    case = fc.make_bed(str(path), settings=s, cloud=cloud, **kw)
+    for key, value in control.items():
+        fc.foam_set(case, CONTROL, key, value)
+    return case
+
+
+def harris_crighton_slope(alpha, p_solid=10.0, beta=2.0, packed=0.6,
+                          eps=1e-7):
+    """dtau/dalpha of the tutorials' HarrisCrighton stress (paper Eq. 26)."""
+    d = max(packed - alpha, eps*(1 - alpha))
+    return p_solid*alpha**beta/d*(beta/alpha + 1/d)
+
+
+CASES = {
+    # a bed settling without gas: only the packing stress limits the step
+    'packing': dict(settings={'inletVelocity': 0, 'maxDeltaT': 0.02},
+                    control={'maxCo': 1, 'maxParcelCo': 1},
+                    kw=dict(end_time=0.1, write_interval=0.025)),
+    # dilute parcels falling through still gas
+    'parcel': dict(settings={'inletVelocity': 0, 'maxDeltaT': 0.05},
+                   control={'maxCo': 1, 'maxParcelCo': 0.25}, cloud=LOOSE,
+                   kw=dict(alpha_s=0.05, end_time=0.15)),
+    # a 3 m/s inlet under a 0.2 m bed (300 U_mf)
+    'gas': dict(settings={'inletVelocity': 3, 'maxDeltaT': 0.01},
+                control={'maxCo': 0.5, 'maxParcelCo': 1}, cloud=LOOSE,
+                kw=dict(end_time=0.1, delta_t=5e-3)),
+    'maxDeltaT': dict(settings={'inletVelocity': 0, 'maxDeltaT': 2e-4},
+                      control={'maxCo': 1, 'maxParcelCo': 1},
+                      kw=dict(end_time=0.01)),
+}
+
+
+@pytest.mark.parametrize('limit', sorted(CASES))
+def test_step_follows_each_limit(tmp_path, limit):
+    spec = CASES[limit]
+    kw = dict(delta_t=1e-3)
+    kw.update(spec['kw'])
+    case = adaptive_bed(tmp_path/limit, spec['settings'], spec['control'],
+                        spec.get('cloud'), **kw)
+    fc.run(['scaledMPPICFoam'], cwd=case, log='log.scaledMPPICFoam')
+    assert read_verdict(case)['outcome'] == 'ok'
+    t = read_dat(case, 'cloudTimeStep')
+    n = len(t['Time'])
+    codes = [int(c) for c in t['limit']]
+    share = codes.count(LIMIT[limit])/n
+    print('%s: %d steps, share of the steps it set %.2f, last deltaT %g'
+          % (limit, n, share, t['deltaT'][-1]))
+    assert share > 0.8, codes
+    # no step beyond what a limit allows (rows: the next step, and what
+    # each limit allows after the step just taken)
+    allowed = [min(t[k][i] for k in ('gasLimit', 'parcelLimit',
+                                     'packingLimit', 'maxDeltaT'))
+               for i in range(n)]
+    assert all(dt <= a*(1 + 1e-9) for dt, a in zip(t['deltaT'], allowed))
+    control = spec['control']
+    if limit == 'gas':
+        # the Courant number of each step is the target, within the
+        # change of the flow in one step
+        co = t['gasCourant'][5:]
+        print('gas Courant numbers: largest %.3f, mean %.3f'
+              % (max(co), sum(co)/len(co)))
+        assert max(co) < 1.5*control['maxCo']
+        assert sum(co)/len(co) > 0.8*control['maxCo']
+    elif limit == 'parcel':
+        co = t['parcelCourant'][5:]
+        print('parcel Courant numbers: largest %.3f' % max(co))
+        assert max(co) < 1.3*control['maxParcelCo']
+    elif limit == 'packing':
+        # stressGradient's step: c deltaT/h = maxStressCourant with the
+        # wave speed of the least scaled parcels at alphaExact
+        f = 2000**(-1/3.0)          # similarity, n_p 2000
+        expected = 0.25*0.01/math.sqrt(f*harris_crighton_slope(0.58)/2500)
+        print('packing limit %.6g s, expected %.6g s'
+              % (t['packingLimit'][-1], expected))
+        assert abs(t['packingLimit'][-1]/expected - 1) < 1e-3
+        # the step reaches it (within the shortening to land on writes)
+        assert max(t['deltaT']) > 0.85*expected
+        # the writes land on the write times
+        assert time_dirs(case)[1:] == ['0.025', '0.05', '0.075', '0.1']
+    else:
+        # (a step may be shortened to land on the write time)
+        assert all(0.97*2e-4 < dt <= 2e-4*(1 + 1e-9) for dt in t['deltaT'])
+
+
+def test_huge_inlet_velocity_shrinks_the_step(tmp_path):
+    """A 3 m/s inlet: at a fixed 5e-3 s the gas Courant number runs past
+    the guard's 10 within 0.05 s; the adaptive step from the same 5e-3 s
+    shrinks and runs the 0.1 s (the step test 'gas' checks its Courant
+    numbers). With a fixed step the table reports the limits and the
+    step stays."""
+    spec = CASES['gas']
+    fixed = adaptive_bed(tmp_path/'fixed', dict(spec['settings'],
+                                                adjustTimeStep='no'),
+                         spec['control'], spec['cloud'], **spec['kw'])
+    rc, _ = fc.run(['scaledMPPICFoam'], cwd=fixed, log='log', check=False)
+    verdict = read_verdict(fixed)
+    print('fixed step:', verdict)
+    assert verdict['outcome'] == 'failed' and verdict['check'] == 'Courant'
+    t = read_dat(fixed, 'cloudTimeStep')
+    assert all(dt == 5e-3 for dt in t['deltaT'])
+    assert max(t['gasLimit']) < 5e-3        # it says the step is too large
+
+    adaptive = adaptive_bed(tmp_path/'adaptive', spec['settings'],
+                            spec['control'], spec['cloud'], **spec['kw'])
+    fc.run(['scaledMPPICFoam'], cwd=adaptive, log='log')
+    assert read_verdict(adaptive)['outcome'] == 'ok'
+    t = read_dat(adaptive, 'cloudTimeStep')
+    print('adaptive: %d steps, smallest %g s' % (len(t['Time']),
+                                                min(t['deltaT'])))
+    assert abs(t['Time'][-1] + t['deltaT'][-1] - 0.1) < 1e-6
+    assert min(t['deltaT']) < 1e-3
