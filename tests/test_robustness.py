@@ -1,7 +1,8 @@
 # -----------------------------------------------------------------------------
 # Robustness: broken inputs end with a clear error, the divergence guard stops
-# diverging runs with a message, and a killed run restarts from its last
-# complete time to the same result as an uninterrupted one.
+# diverging runs with a message, and a killed run, or one whose disk filled,
+# restarts from its last complete time to the same result as an
+# uninterrupted one.
 # Cases are the bubbling-bed tutorial on a 14 x 40 grid (fc.make_bed).
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
@@ -158,6 +159,23 @@ BROKEN = {
         lambda c: fc.foam_set(c, CONTROL, 'writeInterval', 0),
         ['scaledMPPICFoam'], ['writeInterval 0', 'controlDict',
                               'positive, finite']),
+    'maxCellsPerStep-zero': (
+        lambda c: fc.foam_set(c, CLOUD, 'solution/maxCellsPerStep', 0),
+        ['scaledMPPICFoam'], ['maxCellsPerStep 0', '>= 1']),
+    'EMMS-alphac-no-such-field': (
+        lambda c: fc.foam_set(c, CLOUD, 'subModels/particleForces/EMMSBubbling/'
+                              'alphac', 'alpha.gas'),
+        ['scaledMPPICFoam'], ['alphac alpha.gas', 'no such field', 'alpha.air',
+                              'EMMSBubbling']),
+    'gas-fraction-above-1': (
+        lambda c: edit_text(c, '0/alpha.air', 'internalField   uniform 1',
+                            'internalField   uniform 1.5'),
+        ['scaledMPPICFoam'], ['alpha.air', '[1.5, 1.5]', '(0, 1]']),
+    'parcel-fills-more-than-its-cell': (
+        lambda c: fc.foam_set(c, CLOUD, 'subModels/injectionModels/initialBed/'
+                              'nParticle', 1e6),
+        ['scaledMPPICFoam'], ['more solid than its cell', '> 1',
+                              'nParticle 1e+06', 'kinematicCloudProperties']),
     'alphaExact-above-alphaPacked': (
         lambda c: fc.foam_set(c, CLOUD, 'subModels/stressGradientCoeffs/'
                               'alphaExact', 0.7),
@@ -429,3 +447,55 @@ def test_stop_signal_writes_and_ends_cleanly(tmp_path):
     t = fc.latest_time(case)
     assert 0.01 <= float(t) < 0.5          # written where it was stopped
     assert not os.path.exists(os.path.join(case, 'writeInProgress'))
+
+
+def folder_bytes(path):
+    return sum(os.path.getsize(os.path.join(d, f))
+               for d, _, files in os.walk(path) for f in files)
+
+
+def test_disk_full_loses_nothing(tmp_path):
+    """A real full disk: the case runs on a tmpfs sized to hold its first
+    written time and half of the second (root mounts it; the test is
+    skipped where mounting is not allowed). The run stops with an error that
+    says a write failed (no signal, no hang); after the file system is
+    enlarged, the same command restarts from the last complete time, the
+    cut-off time moved aside, to the uninterrupted run's end fields."""
+    ref = restart_case(tmp_path, 'ref', end=0.02, interval=0.005)
+    mnt = str(tmp_path/'mnt')
+    os.makedirs(mnt)
+    pristine = folder_bytes(ref)
+    fc.run(['scaledMPPICFoam'], cwd=ref, log='log.solver', timeout=300)
+    per_time = folder_bytes(os.path.join(ref, '0.005'))
+    size = pristine + int(1.5*per_time) + 300*1024     # + logs and tables
+    rc, out = fc.run(['mount', '-t', 'tmpfs', '-o', 'size=%d' % size, 'tmpfs',
+                      mnt], cwd=str(tmp_path), check=False)
+    if rc != 0:
+        pytest.skip('cannot mount a tmpfs here: ' + out.strip())
+    try:
+        case = os.path.join(mnt, 'case')
+        shutil.copytree(ref, case, ignore=shutil.ignore_patterns(
+            '0.0*', 'postProcessing', 'log.*'))
+        rc, out = fc.run(['scaledMPPICFoam'], cwd=case, check=False,
+                         timeout=300)
+        err = out[out.find('FOAM FATAL'):]
+        print(err[:700])
+        assert rc != 0
+        assert not any(c in out for c in CRASHES)
+        assert ('disk full' in err and ('Writing time' in err
+                                        or 'Cannot write the flag' in err))
+        written = fc.time_dirs(case)
+        print('on the full disk:', written, os.listdir(case))
+        assert '0.005' in written           # the first write was complete
+        fc.run(['mount', '-o', 'remount,size=%d' % (4*size), mnt],
+               cwd=str(tmp_path))
+        rc, out = fc.run(['scaledMPPICFoam'], cwd=case, check=False,
+                         timeout=300)
+        assert rc == 0, out[-2000:]
+        assert fc.latest_time(case) == '0.02'
+        diffs = compare_runs(ref, case, '0.02')
+        print('largest relative difference at 0.02 s: %.3g'
+              % max(diffs.values()))
+        assert max(diffs.values()) < 1e-12, diffs
+    finally:
+        subprocess.run(['umount', mnt])

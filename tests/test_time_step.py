@@ -138,3 +138,23 @@ def test_huge_inlet_velocity_shrinks_the_step(tmp_path):
                                                 min(t['deltaT'])))
     assert abs(t['Time'][-1] + t['deltaT'][-1] - 0.1) < 1e-6
     assert min(t['deltaT']) < 1e-3
+
+
+def test_runaway_tracking_is_a_stop_not_a_hang(tmp_path):
+    """The 3 m/s inlet at a fixed 5e-3 s moves parcels about a cell per
+    step within 0.01 s; with maxCellsPerStep 2 (default 1000) the tracking
+    stops with the parcel, its velocity and the gas velocity named
+    (TrackingLimit), instead of following it face by face."""
+    spec = CASES['gas']
+    cloud = dict(spec['cloud'])
+    cloud['solution/maxCellsPerStep'] = 2
+    case = adaptive_bed(tmp_path/'case', dict(spec['settings'],
+                                              adjustTimeStep='no'),
+                        spec['control'], cloud, **spec['kw'])
+    rc, out = fc.run(['scaledMPPICFoam'], cwd=case, check=False, timeout=120)
+    err = out[out.find('FOAM FATAL'):]
+    print(err[:900])
+    assert rc != 0
+    for words in ('The tracking ran away at time', 'maxCellsPerStep 2',
+                  'with velocity', 'the gas velocity there'):
+        assert words in err, words

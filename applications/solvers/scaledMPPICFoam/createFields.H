@@ -135,6 +135,22 @@ volScalarField alphac
     dimensionedScalar(dimless, Zero)
 );
 
+// A gas fraction read from the start time must be one (the solver
+// recomputes it from the parcels, but a value outside (0, 1] says that the
+// case is not what its author meant)
+if (alphac.headerOk())
+{
+    const scalar lo = gMin(alphac.primitiveField());
+    const scalar hi = gMax(alphac.primitiveField());
+    if (!(lo > 0 && hi <= 1))
+    {
+        FatalIOErrorInFunction(alphac.objectPath())
+            << "The gas volume fraction " << alphac.name() << " of time "
+            << runTime.timeName() << " lies in [" << lo << ", " << hi
+            << "]: a volume fraction in (0, 1]" << exit(FatalIOError);
+    }
+}
+
 const word kinematicCloudName
 (
     args.get<word>("cloud", "kinematicCloud")

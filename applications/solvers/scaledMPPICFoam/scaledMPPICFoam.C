@@ -58,6 +58,30 @@ Usage
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+//- runTime.write(), false if a write time failed to write: OpenFOAM's own
+//  stream error (the file and the operation) is printed, and the solver
+//  then says what it means for the run
+bool writeOrSay(Foam::Time& runTime)
+{
+    using namespace Foam;
+    const bool ioThrows = FatalIOError.throwExceptions(true);
+    const bool throws = FatalError.throwExceptions(true);
+    bool written = false;
+    try
+    {
+        written = runTime.write();      // false too between write times
+    }
+    catch (const Foam::error& err)
+    {
+        Serr<< nl << "--> " << err.message().c_str() << nl << endl;
+        written = false;
+    }
+    FatalIOError.throwExceptions(ioThrows);
+    FatalError.throwExceptions(throws);
+    return written || !runTime.writeTime();
+}
+
+
 int main(int argc, char *argv[])
 {
     argList::addNote
@@ -182,7 +206,15 @@ int main(int argc, char *argv[])
         }
 
         writes.start();
-        runTime.write();
+        if (!writeOrSay(runTime))
+        {
+            // The flag stays: the next run moves this time aside
+            FatalErrorInFunction
+                << "Writing time " << runTime.timeName() << " failed (disk"
+                << " full, a quota, or no write permission): that time"
+                << " folder is incomplete. Free space and run again: it"
+                << " restarts from the last complete time" << exit(FatalError);
+        }
 
         runTime.printExecutionTime(Info);
     }

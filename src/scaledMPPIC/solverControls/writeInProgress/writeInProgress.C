@@ -129,11 +129,25 @@ void Foam::writeInProgress::start()
 
     // Written aside, then renamed: a flag is whole or absent
     const fileName tmp(flag_ + ".tmp");
+    bool ok = false;
     {
         std::ofstream os(tmp);
         os << runTime_.timeName() << std::endl;
+        os.close();
+        ok = !os.fail();
     }
-    std::rename(tmp.c_str(), flag_.c_str());
+    ok = ok && std::rename(tmp.c_str(), flag_.c_str()) == 0;
+    if (!ok)
+    {
+        // Nothing of this time is written yet: the last complete time stays
+        // the restart's
+        FatalErrorInFunction
+            << "Cannot write the flag " << flag_ << " before writing time "
+            << runTime_.timeName() << " (disk full, a quota, or no write"
+            << " permission): the run stops before writing that time; the"
+            << " last written time is complete. Free space and run again:"
+            << " it restarts from there." << exit(FatalError);
+    }
     set_ = true;
 }
 

@@ -17,6 +17,7 @@ License
 
 #include "ScalingCloud.H"
 #include "EscapeAccounting.H"
+#include "TrackingLimit.H"
 #include "CellSolidsFraction.H"
 #include "DualSolidsFraction.H"
 
@@ -101,6 +102,9 @@ Foam::ScalingCloud<CloudType>::ScalingCloud
 
     // The mass through the case's escape patches, for the divergence guard
     this->functions().append(new EscapeAccounting<CloudType>(*this));
+
+    // A stop instead of a hang when a parcel's tracking runs away
+    this->functions().append(new TrackingLimit<CloudType>(*this));
 }
 
 

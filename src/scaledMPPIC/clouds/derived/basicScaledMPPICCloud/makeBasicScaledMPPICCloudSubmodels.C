@@ -39,6 +39,7 @@ Description
 #include "EMMSBubblingDragForce.H"
 #include "SolidsFields.H"
 #include "EscapeAccounting.H"
+#include "TrackingLimit.H"
 
 #include "NoScaling.H"
 #include "Similarity.H"
@@ -62,12 +63,17 @@ makeSolidsFractionModelType(DualSolidsFraction, basicScaledMPPICCloud);
 makeParticleForceModelType(EMMSBubblingDragForce, basicScaledMPPICCloud);
 makeCloudFunctionObjectType(SolidsFields, basicScaledMPPICCloud);
 
-// Not selected by name: the cloud adds it itself (ScalingCloud)
+// Not selected by name: the cloud adds them itself (ScalingCloud)
 namespace Foam
 {
     defineNamedTemplateTypeNameAndDebug
     (
         EscapeAccounting<basicScaledMPPICCloud::kinematicCloudType>,
+        0
+    );
+    defineNamedTemplateTypeNameAndDebug
+    (
+        TrackingLimit<basicScaledMPPICCloud::kinematicCloudType>,
         0
     );
 }

@@ -18,6 +18,29 @@ License
 #include "EMMSBubblingDragForce.H"
 #include "volFields.H"
 
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+const Foam::volScalarField&
+Foam::EMMSBubblingDragForce<CloudType>::lookupAlphac
+(
+    const fvMesh& mesh,
+    const dictionary& coeffs
+)
+{
+    const word name(coeffs.getWord("alphac"));
+    if (!mesh.foundObject<volScalarField>(name))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "alphac " << name << " in " << coeffs.name() << ": no such"
+            << " field; the volume scalar fields here are "
+            << mesh.sortedNames<volScalarField>()
+            << exit(FatalIOError);
+    }
+    return mesh.lookupObject<volScalarField>(name);
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 template<class CloudType>
@@ -29,13 +52,7 @@ Foam::EMMSBubblingDragForce<CloudType>::EMMSBubblingDragForce
 )
 :
     ParticleForce<CloudType>(owner, mesh, dict, typeName, true),
-    alphac_
-    (
-        this->mesh().template lookupObject<volScalarField>
-        (
-            this->coeffs().getWord("alphac")
-        )
-    ),
+    alphac_(lookupAlphac(mesh, this->coeffs())),
     n_(this->coeffs().template getOrDefault<scalar>("WenYuExponent", 2.7)),
     Hd_(nullptr)
 {

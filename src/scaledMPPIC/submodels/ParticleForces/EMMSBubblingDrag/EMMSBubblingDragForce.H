@@ -95,6 +95,17 @@ class EMMSBubblingDragForce
         autoPtr<HdModel> Hd_;
 
 
+    // Private Member Functions
+
+        //- The field the coefficients name as alphac, or an IO error that
+        //  lists the volume scalar fields there are
+        static const volScalarField& lookupAlphac
+        (
+            const fvMesh& mesh,
+            const dictionary& coeffs
+        );
+
+
 public:
 
     //- Runtime type information
