@@ -18,10 +18,13 @@ from scaledmppic import case as fc
 from scaledmppic.foamio import read_dat, read_verdict, time_dirs
 
 CONTROL = 'system/controlDict'
-LIMIT = dict(gas=0, parcel=1, packing=2, maxDeltaT=3)
+LIMIT = {'gas': 0, 'parcel': 1, 'packing-hold': 2, 'packing-exact': 2,
+         'maxDeltaT': 3}
 # No packing limit in the way of the others: alphaExact far below packing
-# (HarrisCrighton's slope at 0.3 allows 0.08 s on these cells)
-LOOSE = {'subModels/stressGradientCoeffs/alphaExact': 0.3}
+# (HarrisCrighton's slope at 0.3 allows 0.08 s on these cells) and a loose
+# hold of a packed cell (0.9: 9.8e-3 s)
+LOOSE = {'subModels/stressGradientCoeffs/alphaExact': 0.3,
+         'subModels/stressGradientCoeffs/holdTolerance': 0.9}
 
 
 def adaptive_bed(path, settings, control, cloud=None, **kw):
@@ -41,10 +44,17 @@ def harris_crighton_slope(alpha, p_solid=10.0, beta=2.0, packed=0.6,
 
 
 CASES = {
-    # a bed settling without gas: only the packing stress limits the step
-    'packing': dict(settings={'inletVelocity': 0, 'maxDeltaT': 0.02},
-                    control={'maxCo': 1, 'maxParcelCo': 1},
-                    kw=dict(end_time=0.1, write_interval=0.025)),
+    # a bed settling without gas: only the packing stress limits the step,
+    # by holding a packed cell (default holdTolerance 0.02: 1.46e-3 s) ...
+    'packing-hold': dict(settings={'inletVelocity': 0, 'maxDeltaT': 0.02},
+                         control={'maxCo': 1, 'maxParcelCo': 1},
+                         kw=dict(end_time=0.05, write_interval=0.0125)),
+    # ... or, with a loose hold, by its stress exact up to alphaExact 0.58
+    'packing-exact': dict(settings={'inletVelocity': 0, 'maxDeltaT': 0.02},
+                          control={'maxCo': 1, 'maxParcelCo': 1},
+                          cloud={'subModels/stressGradientCoeffs/'
+                                 'holdTolerance': 0.9},
+                          kw=dict(end_time=0.1, write_interval=0.025)),
     # dilute parcels falling through still gas
     'parcel': dict(settings={'inletVelocity': 0, 'maxDeltaT': 0.05},
                    control={'maxCo': 1, 'maxParcelCo': 0.25}, cloud=LOOSE,
@@ -70,9 +80,11 @@ def test_step_follows_each_limit(tmp_path, limit):
     assert read_verdict(case)['outcome'] == 'ok'
     t = read_dat(case, 'cloudTimeStep')
     n = len(t['Time'])
-    codes = [int(c) for c in t['limit']]
-    share = codes.count(LIMIT[limit])/n
-    print('%s: %d steps, share of the steps it set %.2f, last deltaT %g'
+    # (the first steps grow from deltaT; another limit may be the nearest
+    # until the flow has developed)
+    codes = [int(c) for c in t['limit']][n//2:]
+    share = codes.count(LIMIT[limit])/len(codes)
+    print('%s: %d steps, share of the later half it set %.2f, last deltaT %g'
           % (limit, n, share, t['deltaT'][-1]))
     assert share > 0.8, codes
     # no step beyond what a limit allows (rows: the next step, and what
@@ -94,18 +106,23 @@ def test_step_follows_each_limit(tmp_path, limit):
         co = t['parcelCourant'][5:]
         print('parcel Courant numbers: largest %.3f' % max(co))
         assert max(co) < 1.3*control['maxParcelCo']
-    elif limit == 'packing':
+    elif limit.startswith('packing'):
         # stressGradient's step: c deltaT/h = maxStressCourant with the
-        # wave speed of the least scaled parcels at alphaExact
+        # wave speed of the least scaled parcels at alphaExact, or the
+        # slope that holds a packed cell's weight within holdTolerance
         f = 2000**(-1/3.0)          # similarity, n_p 2000
-        expected = 0.25*0.01/math.sqrt(f*harris_crighton_slope(0.58)/2500)
+        exact = 0.25*0.01/math.sqrt(f*harris_crighton_slope(0.58)/2500)
+        hold = 0.25*math.sqrt(0.02*0.01/(0.6*9.81))
+        expected = hold if limit == 'packing-hold' else exact
         print('packing limit %.6g s, expected %.6g s'
               % (t['packingLimit'][-1], expected))
         assert abs(t['packingLimit'][-1]/expected - 1) < 1e-3
         # the step reaches it (within the shortening to land on writes)
         assert max(t['deltaT']) > 0.85*expected
         # the writes land on the write times
-        assert time_dirs(case)[1:] == ['0.025', '0.05', '0.075', '0.1']
+        interval = kw['write_interval']
+        assert time_dirs(case)[1:] == ['%g' % (i*interval)
+                                       for i in range(1, 5)]
     else:
         # (a step may be shortened to land on the write time)
         assert all(0.97*2e-4 < dt <= 2e-4*(1 + 1e-9) for dt in t['deltaT'])

@@ -34,6 +34,8 @@ Foam::PackingModels::StressGradient<CloudType>::StressGradient
     maxStressCourant_(0),
     cellSize_(smallestSolvedCellSize(owner.mesh())),
     alphaExact_(0),
+    holdTolerance_(0),
+    holdDeltaT_(VGREAT),
     maxDeltaT_(VGREAT),
     slope_(0),
     factors_(),
@@ -80,10 +82,29 @@ Foam::PackingModels::StressGradient<CloudType>::StressGradient
             << alphaPacked << ")" << exit(FatalIOError);
     }
 
+    holdTolerance_ = coeffs.getOrDefault<scalar>("holdTolerance", 0.02);
+    if (!(holdTolerance_ > 0 && holdTolerance_ < 1))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << setprecision(6) << "holdTolerance " << holdTolerance_
+            << ": the compression of a packed cell under its own weight"
+            << " that the adaptive step allows, in (0, 1)"
+            << exit(FatalIOError);
+    }
+    const scalar g = mag(owner.g().value());
+    if (g > 0)
+    {
+        holdDeltaT_ =
+            maxStressCourant_
+           *sqrt(holdTolerance_*cellSize_/(alphaPacked*g));
+    }
+    maxDeltaT_ = holdDeltaT_;   // known before the parcels are
+
     Info<< "    stressGradient: stress continued where c deltaT/h reaches "
         << maxStressCourant_ << ", h = " << cellSize_ << " m (smallest cell"
         << " in the solved directions); an adaptive step keeps it exact up"
-        << " to eps_s " << alphaExact_ << endl;
+        << " to eps_s " << alphaExact_ << " and holds a packed cell within "
+        << holdTolerance_ << " (deltaT <= " << holdDeltaT_ << " s)" << endl;
 }
 
 
@@ -97,6 +118,8 @@ Foam::PackingModels::StressGradient<CloudType>::StressGradient
     maxStressCourant_(cm.maxStressCourant_),
     cellSize_(cm.cellSize_),
     alphaExact_(cm.alphaExact_),
+    holdTolerance_(cm.holdTolerance_),
+    holdDeltaT_(cm.holdDeltaT_),
     maxDeltaT_(cm.maxDeltaT_),
     slope_(cm.slope_),
     factors_(cm.factors_),
@@ -221,8 +244,9 @@ void Foam::PackingModels::StressGradient<CloudType>::logContinuation
 
     Info<< "    stressGradient: deltaT " << deltaT << ", slope above the"
         << " continuation rho_p (Co h/deltaT)^2 = " << slope_
-        << "; exact up to eps_s " << alphaExact_ << " below deltaT "
-        << maxDeltaT_ << nl;
+        << "; an adaptive step below " << maxDeltaT_ << " keeps it exact"
+        << " up to eps_s " << alphaExact_ << " and holds a packed cell"
+        << nl;
     forAll(factors_, i)
     {
         Info<< "        1/k^m " << factors_[i]
@@ -336,7 +360,11 @@ void Foam::PackingModels::StressGradient<CloudType>::cacheFields
             scalarField(1, alphaExact_), one, zero
         )()[0];
         const scalar c = sqrt(max(factors_) * dTau/rhoMin);
-        maxDeltaT_ = (c > VSMALL) ? maxStressCourant_*cellSize_/c : VGREAT;
+        maxDeltaT_ = min
+        (
+            (c > VSMALL) ? maxStressCourant_*cellSize_/c : VGREAT,
+            holdDeltaT_
+        );
     }
 
     alphaStar_.setSize(factors_.size());

@@ -70,6 +70,24 @@ Description
     16; with more, the factors share 16 logarithmic bins, each continued
     where its largest factor reaches the bound (so no parcel exceeds it).
 
+    The adaptive time step (adjustTimeStep yes, cloudTimeStep) pays for the
+    stiffness. The model allows the smaller of two steps:
+    - exact: the step at which the continuation point of its least scaled
+      parcels (the largest f) lies at alphaExact,
+          deltaT_exact = Co h / sqrt(f dtau/dalpha(alphaExact) / rho_p),
+      so that for every parcel the stress is Eq. 26's (times f) up to
+      alphaExact at least (the weaker stress of scaled parcels allows a
+      step sqrt(k^m) times larger);
+    - hold: the step at which the continued stress still holds the weight
+      of one packed cell, rho_p alphaPacked |g| h, within holdTolerance of
+      its continuation point, slope >= rho_p alphaPacked |g| h/holdTolerance,
+          deltaT_hold = Co sqrt(holdTolerance h / (alphaPacked |g|)),
+      the same for every k. (Measured on bed 1 quick at n_p 1000: with the
+      exact step alone, 1.9e-3 s on average, dense cells reached a smoothed
+      eps_s of 0.72 and the time-averaged profile moved 2.4 times its
+      noise; the fixed 1e-3 s, close to deltaT_hold, held 0.62.)
+    With a fixed step the limits are only reported.
+
 Usage
     \verbatim
     subModels
@@ -89,6 +107,8 @@ Usage
             maxStressCourant 0.5;   // c deltaT/h of the stress waves, (0, 1]
             alphaExact  0.58;       // adaptive step: Eq. 26 exact up to here
                                     // (default alphaPacked - 0.02)
+            holdTolerance 0.02;     // adaptive step: a packed cell's weight
+                                    // compresses at most this (default)
         }
     }
     \endverbatim
@@ -131,8 +151,16 @@ class StressGradient
         //  stress exact
         scalar alphaExact_;
 
-        //- The step at which the largest factor's continuation point is
-        //  alphaExact (VGREAT before the first step with parcels)
+        //- The compression by one packed cell's weight above the
+        //  continuation point that the adaptive step allows
+        scalar holdTolerance_;
+
+        //- The step at which the continued stress holds that weight
+        //  (VGREAT without gravity)
+        scalar holdDeltaT_;
+
+        //- The smaller of the exact and the hold step (the hold step
+        //  before the first step with parcels)
         scalar maxDeltaT_;
 
         //- The slope of the continued stress, rho_p (Co h/deltaT)^2
@@ -254,7 +282,8 @@ public:
         }
 
         //- The largest step at which every parcel's stress is exact up to
-        //  alphaExact (packingStepLimit)
+        //  alphaExact and holds a packed cell within holdTolerance
+        //  (packingStepLimit)
         virtual scalar maxDeltaT() const
         {
             return maxDeltaT_;
