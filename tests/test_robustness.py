@@ -499,3 +499,73 @@ def test_disk_full_loses_nothing(tmp_path):
         assert max(diffs.values()) < 1e-12, diffs
     finally:
         subprocess.run(['umount', mnt])
+
+
+def rank_of(pid):
+    """The MPI rank of a process (Open MPI's environment), or None."""
+    try:
+        env = open('/proc/%d/environ' % pid, 'rb').read().split(b'\0')
+    except OSError:
+        return None
+    for e in env:
+        if e.startswith(b'OMPI_COMM_WORLD_RANK='):
+            return int(e.split(b'=')[1])
+    return None
+
+
+def test_a_killed_rank_ends_the_run_and_it_restarts(tmp_path):
+    """SIGKILL of rank 1 of a 2-rank run once it has written a time: the
+    whole run ends within a minute (mpirun and rank 0 too: no orphan left
+    spinning), and the same mpirun command restarts from the last time
+    complete in both processor folders, to the uninterrupted run's end
+    fields (ASCII at 17 digits reads back exactly)."""
+    ref = restart_case(tmp_path, 'ref', end=0.03, interval=0.005)
+    killed = str(tmp_path/'killed')
+    shutil.copytree(ref, killed)
+    solver = ['mpirun', '-np', '2', 'scaledMPPICFoam', '-parallel']
+    for c in (ref, killed):
+        fc.foam_set(c, 'system/decomposeParDict', 'numberOfSubdomains', 2)
+        fc.run(['decomposePar'], cwd=c, log='log.decomposePar')
+    fc.run(solver, cwd=ref, log='log.solver', timeout=300)
+
+    with open(os.path.join(killed, 'log.run'), 'w') as f:
+        p = subprocess.Popen(solver, cwd=killed, stdout=f,
+                             stderr=subprocess.STDOUT, start_new_session=True)
+        first = [os.path.join(killed, 'processor%d' % i, '0.005', 'U.air')
+                 for i in (0, 1)]
+        t0 = time.time()
+        while not all(os.path.exists(x) for x in first):
+            assert p.poll() is None and time.time() - t0 < 120, \
+                'the run ended before its first write'
+            time.sleep(0.01)
+        ranks = {rank_of(q): q for q in descendants(p.pid)
+                 if b'scaledMPPICFoam' in open('/proc/%d/cmdline' % q,
+                                               'rb').read()}
+        assert set(ranks) >= {0, 1}, ranks
+        os.kill(ranks[1], signal.SIGKILL)
+        t_kill = time.time()
+        try:
+            rc = p.wait(timeout=60)
+        except subprocess.TimeoutExpired:
+            for q in [p.pid] + descendants(p.pid):
+                os.kill(q, signal.SIGKILL)
+            pytest.fail('the run did not end within 60 s of a rank\'s death')
+    print('mpirun ended %.1f s after the kill, exit %d'
+          % (time.time() - t_kill, rc))
+    assert rc != 0
+    time.sleep(1)
+    assert not os.path.exists('/proc/%d' % ranks[0]) or \
+        open('/proc/%d/stat' % ranks[0]).read().split()[2] == 'Z', \
+        'rank 0 is still running'
+    times = [fc.time_dirs(os.path.join(killed, 'processor%d' % i))
+             for i in (0, 1)]
+    print('written before the kill:', times)
+
+    fc.run(solver, cwd=killed, log='log.restart', timeout=300)
+    for c in (ref, killed):
+        fc.run(['reconstructPar', '-latestTime'], cwd=c,
+               log='log.reconstructPar')
+    assert fc.latest_time(killed) == fc.latest_time(ref) == '0.03'
+    diffs = compare_runs(ref, killed, '0.03')
+    print('largest relative difference at 0.03 s: %.3g' % max(diffs.values()))
+    assert max(diffs.values()) < 1e-12, diffs
