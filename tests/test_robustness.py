@@ -175,7 +175,8 @@ BROKEN = {
         lambda c: fc.foam_set(c, CLOUD, 'subModels/injectionModels/initialBed/'
                               'nParticle', 1e6),
         ['scaledMPPICFoam'], ['more solid than its cell', '> 1',
-                              'nParticle 1e+06', 'kinematicCloudProperties']),
+                              'nParticle 1000000', 'kinematicCloudProperties',
+                              'The run diverged at time 0.0002']),
     'alphaExact-above-alphaPacked': (
         lambda c: fc.foam_set(c, CLOUD, 'subModels/stressGradientCoeffs/'
                               'alphaExact', 0.7),

@@ -159,9 +159,10 @@ def test_huge_inlet_velocity_shrinks_the_step(tmp_path):
 
 def test_runaway_tracking_is_a_stop_not_a_hang(tmp_path):
     """The 3 m/s inlet at a fixed 5e-3 s moves parcels about a cell per
-    step within 0.01 s; with maxCellsPerStep 2 (default 1000) the tracking
-    stops with the parcel, its velocity and the gas velocity named
-    (TrackingLimit), instead of following it face by face."""
+    step within 0.01 s; with maxCellsPerStep 2 (default 10000) the parcel
+    is removed from the tracking (TrackingLimit) instead of followed face by
+    face, and the guard stops the run with it named (its velocity and the
+    gas velocity there) and a verdict."""
     spec = CASES['gas']
     cloud = dict(spec['cloud'])
     cloud['solution/maxCellsPerStep'] = 2
@@ -172,6 +173,10 @@ def test_runaway_tracking_is_a_stop_not_a_hang(tmp_path):
     err = out[out.find('FOAM FATAL'):]
     print(err[:900])
     assert rc != 0
-    for words in ('The tracking ran away at time', 'maxCellsPerStep 2',
-                  'with velocity', 'the gas velocity there'):
+    for words in ('The run diverged at time', 'parcel(s) ran away',
+                  'maxCellsPerStep 2', 'with velocity',
+                  'the gas velocity there'):
         assert words in err, words
+    verdict = read_verdict(case)
+    assert verdict['outcome'] == 'failed' and verdict['check'] == 'tracking'
+    assert 'The tracking ran away' in out     # the warning at the removal

@@ -255,6 +255,7 @@ Foam::functionObjects::divergenceGuard::divergenceGuard
     maxMassLoss_(0.01),
     requireParcels_(true),
     parcelsChecked_(false),
+    fillChecked_(false),
     overPackedSince_(-1),
     massMax_(0),
     massBase_(0),
@@ -342,13 +343,36 @@ bool Foam::functionObjects::divergenceGuard::execute()
             findObject<volScalarField>(cloudName_ + ":solidsFraction");
         const scalar escaped =
             returnReduce(c->escapedMass(), sumOp<scalar>());
+
+        // Parcels whose tracking ran away, and the first one's account
+        // (from whichever processor has one)
+        List<string> first(Pstream::nProcs());
+        const label runaways = returnReduce
+        (
+            c->runawayParcels(first[Pstream::myProcNo()]), sumOp<label>()
+        );
+        string runaway;
+        if (runaways > 0)
+        {
+            Pstream::gatherList(first);
+            Pstream::scatterList(first);
+            for (const string& s : first)
+            {
+                if (s.size())
+                {
+                    runaway = s;
+                    break;
+                }
+            }
+        }
+
         if (theta)
         {
-            check(*c, *theta, escaped);
+            check(*c, *theta, escaped, runaways, runaway);
         }
         else
         {
-            check(*c, c->theta()(), escaped);
+            check(*c, c->theta()(), escaped, runaways, runaway);
         }
     }
     else

@@ -43,7 +43,15 @@ Description
       its mass;
     - once the earliest injection has started (its SOI) and a step has
       passed, the cloud holds parcels (requireParcels: a bed with none is a
-      broken positions file, not a bed).
+      broken positions file, not a bed);
+    - no parcel holds more solid than its cell (phi_1 = n_p V_p/V_cell > 1,
+      checked after the first step with parcels: the gas fraction would be
+      bounded at once and the gas run away; such a run once hung in its
+      tracking): check "fill", naming nParticle, d_p and the cell;
+    - no parcel's tracking ran away (scaledMPPICFoam's cloud: TrackingLimit
+      removed a parcel that crossed more than maxCellsPerStep cells in one
+      step): check "tracking", naming the parcel, after the Courant check
+      (a gas that ran away is the likelier cause).
     On a failure it writes the state at that time (for inspection), names the
     time, the check, the cell or the parcel count and the likely cause (the
     fill of the fullest parcel against its cell, parcelFill), writes the
@@ -149,6 +157,9 @@ class divergenceGuard
         //- Whether the parcels have been checked for (requireParcels)
         bool parcelsChecked_;
 
+        //- Whether the fill of the fullest parcel has been checked
+        bool fillChecked_;
+
         //- Since when the smoothed eps_s has been over the limit (or -1)
         scalar overPackedSince_;
 
@@ -225,7 +236,9 @@ class divergenceGuard
         (
             const CloudType& cloud,
             const volScalarField& theta,
-            const scalar escaped
+            const scalar escaped,
+            const label runaways = 0,
+            const string& runaway = string::null
         );
 
         //- The earliest start of injection (SOI) of the cloud's injection

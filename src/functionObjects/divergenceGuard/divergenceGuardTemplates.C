@@ -111,7 +111,9 @@ void Foam::functionObjects::divergenceGuard::check
 (
     const CloudType& cloud,
     const volScalarField& theta,
-    const scalar escaped
+    const scalar escaped,
+    const label runaways,
+    const string& runaway
 )
 {
     const surfaceScalarField& phi =
@@ -150,6 +152,30 @@ void Foam::functionObjects::divergenceGuard::check
                 << "/subModels/injectionModels, or set requireParcels false"
                 << " in " << time_.controlDict().name()
                 << "/functions/" << name() << exit(FatalError);
+        }
+    }
+
+    // A parcel holding more solid than its cell: n_p far too large for
+    // the grid (checked once, after the first step with parcels)
+    if (!fillChecked_ && returnReduce(cloud.size(), sumOp<label>()) > 0)
+    {
+        fillChecked_ = true;
+        const parcelFill fill(cloud);
+        if (fill.phi1 > 1)
+        {
+            OStringStream os;
+            os  << "one parcel holds more solid than its cell: phi_1 = "
+                << fill.phi1 << " > 1 for nParticle " << fill.nParticle
+                << " and d_p " << fill.d << " m in a cell of "
+                << fill.cellSize << " m";
+            fail
+            (
+                "fill",
+                os.str(),
+                "Lower nParticle of the injection model in "
+              + cloud.particleProperties().name()
+              + " (phi_1 below 0.2 ran) or coarsen the grid."
+            );
         }
     }
 
@@ -218,7 +244,11 @@ void Foam::functionObjects::divergenceGuard::check
     const scalar lost = expected - mass;
     const bool massLost = massMax_ > 0 && lost > maxMassLoss_*massMax_;
 
-    if (time_.writeTime() || CoNum > maxCourant_ || overPacked || massLost)
+    if
+    (
+        time_.writeTime() || CoNum > maxCourant_ || runaways > 0
+     || overPacked || massLost
+    )
     {
         writeStatus(sMax, CoNum, mass, escaped);
     }
@@ -234,6 +264,20 @@ void Foam::functionObjects::divergenceGuard::check
             os.str(),
             "The gas velocity ran away: reduce deltaT, or "
           + parcelFill(cloud).diagnosis()
+        );
+    }
+
+    if (runaways > 0)
+    {
+        OStringStream os;
+        os  << "the tracking of " << runaways << " parcel(s) ran away and"
+            << " they were removed (TrackingLimit): the first, " << runaway;
+        fail
+        (
+            "tracking",
+            os.str(),
+            "A parcel velocity ran away: reduce deltaT (or adjustTimeStep"
+            " yes), or " + parcelFill(cloud).diagnosis()
         );
     }
 

@@ -145,6 +145,26 @@ Foam::ScalingCloud<CloudType>::ScalingCloud
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
+Foam::label Foam::ScalingCloud<CloudType>::runawayParcels(string& first) const
+{
+    label n = 0;
+    for (const auto& fo : const_cast<ScalingCloud&>(*this).functions())
+    {
+        if (isA<TrackingLimit<CloudType>>(fo))
+        {
+            const auto& tl = refCast<const TrackingLimit<CloudType>>(fo);
+            n += tl.removed();
+            if (first.empty())
+            {
+                first = tl.first();
+            }
+        }
+    }
+    return n;
+}
+
+
+template<class CloudType>
 Foam::scalar Foam::ScalingCloud<CloudType>::escapedMass() const
 {
     // KinematicCloud gives its function objects without const access

@@ -163,6 +163,10 @@ public:
         //  declares an escape, on this processor (EscapeAccounting)
         scalar escapedMass() const;
 
+        //- The parcels whose tracking ran away (TrackingLimit removed
+        //  them) on this processor, and what the first of them was
+        label runawayParcels(string& first) const;
+
         //- Update and return the solids volume fraction the gas sees
         //  (solution/solidsFraction), kept as <cloud>:solidsFraction
         const volScalarField& solidsFraction();

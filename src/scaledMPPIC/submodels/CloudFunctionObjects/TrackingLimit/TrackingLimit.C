@@ -33,10 +33,13 @@ Foam::TrackingLimit<CloudType>::TrackingLimit(CloudType& owner)
     maxCells_
     (
         owner.particleProperties().subDict("solution")
-       .template getOrDefault<label>("maxCellsPerStep", 1000)
+       .template getOrDefault<label>("maxCellsPerStep", 10000)
     ),
     parcel_(nullptr),
-    faces_(0)
+    faces_(0),
+    removed_(0),
+    removedMass_(0),
+    first_()
 {
     if (maxCells_ < 1)
     {
@@ -57,7 +60,10 @@ Foam::TrackingLimit<CloudType>::TrackingLimit
     CloudFunctionObject<CloudType>(tl),
     maxCells_(tl.maxCells_),
     parcel_(nullptr),
-    faces_(0)
+    faces_(0),
+    removed_(tl.removed_),
+    removedMass_(tl.removedMass_),
+    first_(tl.first_)
 {}
 
 
@@ -75,7 +81,7 @@ template<class CloudType>
 void Foam::TrackingLimit<CloudType>::postFace
 (
     const typename CloudType::parcelType& p,
-    bool&
+    bool& keepParticle
 )
 {
     if (&p != parcel_)
@@ -90,17 +96,28 @@ void Foam::TrackingLimit<CloudType>::postFace
 
     const fvMesh& mesh = this->owner().mesh();
     const label celli = p.cell();
-    FatalErrorInFunction
-        << "The tracking ran away at time " << mesh.time().timeName()
-        << ": parcel " << p.origId() << " of processor " << p.origProc()
-        << " crossed more than maxCellsPerStep " << maxCells_ << " cells"
-        << " in one step (deltaT " << mesh.time().deltaTValue() << " s),"
-        << " at " << p.position() << " with velocity " << p.U() << " m/s,"
-        << " n_p " << p.nParticle() << ", d_p " << p.d() << " m, cells of "
+    OStringStream os;
+    os  << "parcel " << p.origId() << " of processor " << p.origProc()
+        << " crossed more than maxCellsPerStep " << maxCells_ << " cells in"
+        << " one step (deltaT " << mesh.time().deltaTValue() << " s) at time "
+        << mesh.time().timeName() << ", at " << p.position()
+        << " with velocity " << p.U() << " m/s, n_p " << p.nParticle()
+        << ", d_p " << p.d() << " m, cells of "
         << solvedCellSize(mesh, celli) << " m; the gas velocity there is "
-        << this->owner().U()[celli] << " m/s. A gas or parcel velocity"
-        << " that ran away: reduce deltaT (or adjustTimeStep yes), or look"
-        << " at the step before (divergenceGuard)" << exit(FatalError);
+        << this->owner().U()[celli] << " m/s";
+
+    WarningInFunction
+        << "The tracking ran away: " << os.str().c_str() << ". The parcel"
+        << " is removed; the divergence guard stops the run." << endl;
+
+    if (first_.empty())
+    {
+        first_ = os.str();
+    }
+    ++removed_;
+    removedMass_ += p.nParticle()*p.mass();
+    keepParticle = false;
+    parcel_ = nullptr;
 }
 
 

@@ -20,19 +20,24 @@ Description
     A stop, not a hang, when a parcel's tracking runs away: a parcel that
     crosses more than maxCellsPerStep cell faces in one tracking pass of a
     step (a gas or a parcel velocity that ran away: OpenFOAM's tracking
-    follows it face by face, for hours) ends the run with a fatal error that
-    names the parcel, its velocity, its cell size and the gas velocity
-    there. A parcel's faces are counted while it is tracked: OpenFOAM moves
-    one parcel to the end of its step (or to a processor boundary) before
-    the next. The cloud adds this object itself (ScalingCloud).
+    follows it face by face, for hours) is removed there, with a warning
+    that names the parcel, its velocity, its cell size and the gas velocity
+    there; the divergence guard then stops the run (check "tracking", after
+    the step's gas solve, with its status line and verdict). A parcel's
+    faces are counted while it is tracked: OpenFOAM moves one parcel to the
+    end of its step (or to a processor boundary) before the next. The cloud
+    adds this object itself (ScalingCloud).
 
 Usage
     In constant/cloudProperties (default shown: far above the parcel
-    Courant numbers of a healthy run, which stay below one):
+    Courant numbers of a healthy run, which stay below one, and above what
+    a run takes in the step before the divergence guard stops it: in
+    OpenFOAM's injectionChannel, whose gas runs away on this install, one
+    parcel crossed over 1000 cells in that step):
     \verbatim
     solution
     {
-        maxCellsPerStep 1000;
+        maxCellsPerStep 10000;
     }
     \endverbatim
 
@@ -65,6 +70,12 @@ class TrackingLimit
         const void* parcel_;
         label faces_;
 
+        //- The parcels removed on this processor, their mass, and what the
+        //  first of them was
+        label removed_;
+        scalar removedMass_;
+        string first_;
+
 
 public:
 
@@ -96,11 +107,30 @@ public:
 
     // Member Functions
 
+        //- The parcels removed on this processor since the start
+        label removed() const
+        {
+            return removed_;
+        }
+
+        //- Their solid mass
+        scalar removedMass() const
+        {
+            return removedMass_;
+        }
+
+        //- What the first of them was (empty if none)
+        const string& first() const
+        {
+            return first_;
+        }
+
         //- Nothing to write
         virtual void write()
         {}
 
-        //- Count the faces of the parcel being tracked
+        //- Count the faces of the parcel being tracked; remove it past the
+        //  limit
         virtual void postFace
         (
             const typename CloudType::parcelType& p,

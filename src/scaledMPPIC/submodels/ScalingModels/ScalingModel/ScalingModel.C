@@ -175,22 +175,6 @@ void Foam::ScalingModel<CloudType>::report() const
             << " section 5.2). Use fewer particles per parcel or larger"
             << " cells." << nl;
     }
-    if (fill.phi1 > 1)
-    {
-        // More solid in one parcel than in its cell: the gas fraction is
-        // bounded at once and the gas runs away (a case like this hung in
-        // the tracking of its third step)
-        const dictionary& dict = this->owner().particleProperties();
-        FatalIOErrorInFunction(dict)
-            << setprecision(4)
-            << "One parcel holds more solid than its cell: phi_1 = "
-            << fill.phi1 << " > 1 for nParticle " << fill.nParticle
-            << " and d_p " << fill.d << " m in a cell of " << fill.cellSize
-            << " m (smallest cell " << hMin << " m). Lower nParticle of the"
-            << " injection model in " << dict.name() << " (phi_1 below "
-            << parcelFill::unstableFill << " ran) or coarsen the grid."
-            << exit(FatalIOError);
-    }
     if (fill.phi1 > parcelFill::unstableFill)
     {
         Info<< "    WARNING: one parcel fills " << fill.phi1 << " of its"
