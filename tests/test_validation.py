@@ -49,7 +49,8 @@ def test_reduced_sweep_and_resume(tmp_path):
     assert [int(r['parcels']) for r in sweep_rows] == [10720, 5360]
     # the stability runs, as the full sweep found them: ok on the sweep
     # grid; on the grid refined twice n_p 4000 (phi_1 1.1, a parcel holds
-    # more solid than its cell) is stopped by the guard at once, 2000 runs
+    # more solid than its cell) is stopped by the guard's fill check after
+    # the first step, 2000 runs
     outcome = {(r['grid'], int(r['n_p']), r['end_time_s']):
                (r['outcome'], r['simulated_s'], r['reason']) for r in rows}
     print(outcome)
@@ -57,10 +58,13 @@ def test_reduced_sweep_and_resume(tmp_path):
     assert outcome[('28x200', 4000, '0.1')][0] == 'ok'
     assert outcome[('56x400', 2000, '0.1')][0] == 'ok'
     failed, reached, reason = outcome[('56x400', 4000, '0.1')]
-    assert failed == 'failed' and float(reached) < 0.05 and reason
+    assert failed == 'failed' and float(reached) < 0.05
+    assert 'more solid than its cell' in reason     # the guard's fill check
     for r in rows:
         assert r['outcome'] in ('ok', 'failed')
-        assert float(r['solver_wall_s']) > 0 and int(r['steps']) > 0
+        # (a run the guard stops at its first check has no progress row)
+        if r['outcome'] == 'ok':
+            assert float(r['solver_wall_s']) > 0 and int(r['steps']) > 0
         assert r['side_by_side'] == '1'
     report = open(os.path.join(out, 'report.md')).read()
     for words in ('## Bed 1, quick grid 28x200', 'noise floor',
