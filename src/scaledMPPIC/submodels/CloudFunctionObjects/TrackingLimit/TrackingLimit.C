@@ -108,7 +108,8 @@ void Foam::TrackingLimit<CloudType>::postFace
 
     WarningInFunction
         << "The tracking ran away: " << os.str().c_str() << ". The parcel"
-        << " is removed; the divergence guard stops the run." << endl;
+        << " is removed; the divergence guard (if loaded) stops the run."
+        << endl;
 
     if (first_.empty())
     {
