@@ -20,6 +20,25 @@ License
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
+void Foam::checkPositiveFinite
+(
+    const dictionary& dict,
+    const fileName& file,
+    const word& key,
+    const scalar value,
+    const string& what
+)
+{
+    // (written so that NaN fails too)
+    if (!(value > 0 && value <= GREAT))
+    {
+        FatalIOErrorInFunction(dict)
+            << key << " " << value << " in " << file << ": a positive,"
+            << " finite " << what.c_str() << exit(FatalIOError);
+    }
+}
+
+
 void Foam::checkTimeControls(const argList& args)
 {
     // The root case's file, as Time reads it (also in parallel)
@@ -34,27 +53,20 @@ void Foam::checkTimeControls(const argList& args)
     }
     const dictionary dict(is);
 
-    // (written so that NaN fails too)
-    const scalar deltaT = dict.get<scalar>("deltaT");
-    if (!(deltaT > 0 && deltaT <= GREAT))
-    {
-        FatalIOErrorInFunction(dict)
-            << "deltaT " << deltaT << " in " << path
-            << ": the time step must be a positive, finite number of"
-            << " seconds" << exit(FatalIOError);
-    }
+    checkPositiveFinite
+    (
+        dict, path, "deltaT", dict.get<scalar>("deltaT"),
+        "time step in seconds"
+    );
 
     const word control(dict.getOrDefault<word>("writeControl", "timeStep"));
     if (control != "none" && dict.found("writeInterval"))
     {
-        const scalar interval = dict.get<scalar>("writeInterval");
-        if (!(interval > 0 && interval <= GREAT))
-        {
-            FatalIOErrorInFunction(dict)
-                << "writeInterval " << interval << " in " << path
-                << " (writeControl " << control << "): a positive, finite"
-                << " interval" << exit(FatalIOError);
-        }
+        checkPositiveFinite
+        (
+            dict, path, "writeInterval", dict.get<scalar>("writeInterval"),
+            "interval (writeControl " + control + ")"
+        );
     }
 }
 

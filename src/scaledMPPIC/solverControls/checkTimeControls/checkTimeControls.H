@@ -49,6 +49,18 @@ SourceFiles
 namespace Foam
 {
 
+//- Fatal IO error unless value (the entry key of dict, read from file)
+//  is positive and finite (NaN fails too): "<key> <value> in <file>: a
+//  positive, finite <what>"
+void checkPositiveFinite
+(
+    const dictionary& dict,
+    const fileName& file,
+    const word& key,
+    const scalar value,
+    const string& what
+);
+
 //- Fatal IO error unless deltaT and writeInterval of the case's
 //  system/controlDict are usable (before the Time reads them)
 void checkTimeControls(const argList& args);

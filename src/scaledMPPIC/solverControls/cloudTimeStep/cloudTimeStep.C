@@ -18,6 +18,7 @@ License
 #include "cloudTimeStep.H"
 #include "packingStepLimit.H"
 #include "solvedCellSize.H"
+#include "checkTimeControls.H"
 
 // * * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
 
@@ -99,18 +100,12 @@ void Foam::cloudTimeStep<CloudType>::read()
     maxParcelCo_ = dict.getOrDefault<scalar>("maxParcelCo", maxCo_);
     maxDeltaT_ = dict.getOrDefault<scalar>("maxDeltaT", GREAT);
 
-    const FixedList<word, 3> keys({"maxCo", "maxParcelCo", "maxDeltaT"});
-    const FixedList<scalar, 3> values({maxCo_, maxParcelCo_, maxDeltaT_});
-    forAll(keys, i)
-    {
-        // Written so that NaN fails too
-        if (!(values[i] > 0 && values[i] <= GREAT))
-        {
-            FatalIOErrorInFunction(dict)
-                << keys[i] << " " << values[i] << " in " << dict.name()
-                << ": a positive, finite number" << exit(FatalIOError);
-        }
-    }
+    checkPositiveFinite(dict, dict.name(), "maxCo", maxCo_, "number");
+    checkPositiveFinite
+    (
+        dict, dict.name(), "maxParcelCo", maxParcelCo_, "number"
+    );
+    checkPositiveFinite(dict, dict.name(), "maxDeltaT", maxDeltaT_, "number");
 }
 
 

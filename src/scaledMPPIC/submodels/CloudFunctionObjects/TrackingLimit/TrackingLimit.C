@@ -38,7 +38,6 @@ Foam::TrackingLimit<CloudType>::TrackingLimit(CloudType& owner)
     parcel_(nullptr),
     faces_(0),
     removed_(0),
-    removedMass_(0),
     first_()
 {
     if (maxCells_ < 1)
@@ -62,7 +61,6 @@ Foam::TrackingLimit<CloudType>::TrackingLimit
     parcel_(nullptr),
     faces_(0),
     removed_(tl.removed_),
-    removedMass_(tl.removedMass_),
     first_(tl.first_)
 {}
 
@@ -116,7 +114,6 @@ void Foam::TrackingLimit<CloudType>::postFace
         first_ = os.str();
     }
     ++removed_;
-    removedMass_ += p.nParticle()*p.mass();
     keepParticle = false;
     parcel_ = nullptr;
 }

@@ -70,10 +70,9 @@ class TrackingLimit
         const void* parcel_;
         label faces_;
 
-        //- The parcels removed on this processor, their mass, and what the
-        //  first of them was
+        //- The parcels removed on this processor, and what the first of
+        //  them was
         label removed_;
-        scalar removedMass_;
         string first_;
 
 
@@ -111,12 +110,6 @@ public:
         label removed() const
         {
             return removed_;
-        }
-
-        //- Their solid mass
-        scalar removedMass() const
-        {
-            return removedMass_;
         }
 
         //- What the first of them was (empty if none)

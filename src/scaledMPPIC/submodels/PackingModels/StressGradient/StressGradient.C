@@ -260,6 +260,21 @@ void Foam::PackingModels::StressGradient<CloudType>::logContinuation
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
+Foam::scalar Foam::PackingModels::StressGradient<CloudType>::stressSlope
+(
+    const scalar alpha
+) const
+{
+    const scalarField one(1, 1.0), zero(1, 0.0);
+    return
+        this->particleStressModel_->dTaudTheta
+        (
+            scalarField(1, alpha), one, zero
+        )()[0];
+}
+
+
+template<class CloudType>
 Foam::scalar
 Foam::PackingModels::StressGradient<CloudType>::continuationPoint
 (
@@ -269,13 +284,9 @@ Foam::PackingModels::StressGradient<CloudType>::continuationPoint
 {
     // f dtau/dalpha grows with alpha (Eq. 26): bisect for where it reaches
     // the slope. dtau/dalpha divides by alpha, so start just above zero.
-    const scalarField one(1, 1.0), zero(1, 0.0);
     auto fSlope = [&](const scalar a)
     {
-        return
-            factor
-           *this->particleStressModel_->dTaudTheta(scalarField(1, a), one, zero)
-            ()[0];
+        return factor*stressSlope(a);
     };
 
     scalar lo = 1e-6, hi = this->particleStressModel_->alphaPacked();
@@ -353,19 +364,12 @@ void Foam::PackingModels::StressGradient<CloudType>::cacheFields
 
     // The step at which the least scaled parcels' continuation point is
     // alphaExact: c = sqrt(f dtau/dalpha/rho_p) there
-    {
-        const scalarField one(1, 1.0), zero(1, 0.0);
-        const scalar dTau = this->particleStressModel_->dTaudTheta
-        (
-            scalarField(1, alphaExact_), one, zero
-        )()[0];
-        const scalar c = sqrt(max(factors_) * dTau/rhoMin);
-        maxDeltaT_ = min
-        (
-            (c > VSMALL) ? maxStressCourant_*cellSize_/c : VGREAT,
-            holdDeltaT_
-        );
-    }
+    const scalar c = sqrt(max(factors_)*stressSlope(alphaExact_)/rhoMin);
+    maxDeltaT_ = min
+    (
+        (c > VSMALL) ? maxStressCourant_*cellSize_/c : VGREAT,
+        holdDeltaT_
+    );
 
     alphaStar_.setSize(factors_.size());
     stressAverage_.setSize(factors_.size());

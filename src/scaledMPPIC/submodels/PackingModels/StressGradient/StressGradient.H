@@ -236,6 +236,10 @@ public:
         //- The most distinct factors kept exactly
         static const label nBins = 16;
 
+        //- dtau/dalpha of the stress model at alpha (unit density, zero
+        //  velocity variance), without the factor f
+        scalar stressSlope(const scalar alpha) const;
+
         //- The solids fraction alpha* at which f dtau/dalpha reaches the
         //  slope: the stress is continued linearly above it
         scalar continuationPoint(const scalar factor, const scalar slope)
