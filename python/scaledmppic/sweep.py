@@ -2,10 +2,13 @@
 # scaledMPPICFoam: the n_p sweep of validation/Allrun - the runs, what each
 # run measured, and the deviation of each method's profiles (Eq. 44).
 #
-# A run is one tutorial case (tutorials/bubblingBed<N>) with one n_p, one
-# scaling model and one grid, made and run by the tutorial's own Allrun
-# (-noPlots), in <runs>/<bed>-<variant>-<nx>x<ny>/<model>-np<n_p>. When it
-# ends, result.json holds what it measured; a run with result.json is never
+# A run is one tutorial case (tutorials/bubblingBed<N>, or referenceBed for
+# bed 'reference') with one n_p, one scaling model, one grid and optionally
+# one packedBed seed, made and run by the tutorial's own Allrun (-noPlots),
+# in <runs>/<bed>-<variant>-<nx>x<ny>/<model>-np<n_p>[-seed<S>]. When it
+# ends, result.json holds what it measured (and is copied to the keep
+# folder, if the sweep gives one: a sweep continued on another machine
+# finds it there); a run with result.json is never
 # repeated, a run folder without it (the sweep was stopped) is continued
 # from its last written time (the solver's startFrom latestTime; the
 # solver's writeInProgress flag moves a half-written time aside). A run
@@ -33,6 +36,7 @@ import numpy as np
 
 from . import bedstats
 from . import deviation as dv
+from . import runmeasures
 from .foamio import (read_internal, grid_indices, case_setting, time_dirs,
                     dict_number, read_dat_parts, read_verdict)
 
@@ -43,8 +47,22 @@ WRITE_FLAG = 'writeInProgress'   # the solver's flag (solverControls)
 # A run that did not stop but whose bed is gone: more than LOST_SHARE of its
 # time-averaged solids above LOST_HEIGHT static bed heights (measured on bed
 # 1 quick, 1-3 s: healthy beds 0, the classic method sprayed by its stress
-# noise at n_p 2000 0.118)
+# noise at n_p 2000 0.118); a bed that expands more when healthy says how
+# high in its caseSettings (lostHeight: the reference bed at 2 U_mf)
 LOST_SHARE, LOST_HEIGHT = 0.05, 1.2
+TUTORIALS = {'1': 'bubblingBed1', '2': 'bubblingBed2',
+             'reference': 'referenceBed'}
+
+
+def tutorial_dir(bed):
+    """The tutorial case of a bed ('1', '2' or 'reference'; an absolute
+    path in TUTORIALS stands for itself)."""
+    return os.path.join(ROOT, 'tutorials', TUTORIALS[bed])
+
+
+def bed_tag(bed):
+    """bed1, bed2, reference: the bed in folder and file names."""
+    return 'bed' + bed if bed.isdigit() else bed
 
 
 class Run:
@@ -52,41 +70,56 @@ class Run:
 
     def __init__(self, runs, bed, variant, nx, ny, model, n_p, end_time,
                  stats_from, sample, delta_t, ranks=1, profiles=True,
-                 suffix=''):
+                 suffix='', seed=None, keep=None, heights=None):
         self.bed, self.variant, self.nx, self.ny = bed, variant, nx, ny
         self.model, self.n_p, self.ranks = model, n_p, ranks
+        self.seed = seed                 # packedBedDict seed (None: the case's)
+        self.heights = heights           # more lateral profiles (m), if any
         self.end_time, self.stats_from = end_time, stats_from
         self.sample, self.delta_t = sample, delta_t
         self.want_profiles = profiles    # false: a stability run
         self.side_by_side = None         # runs of the call (its -jobs)
         self.grid = '%dx%d' % (nx, ny)
-        self.case = os.path.join(runs, 'bed%s-%s-%s' % (bed, variant, self.grid),
-                                 '%s-np%d%s' % (model, n_p, suffix))
+        folder = os.path.join('%s-%s-%s' % (bed_tag(bed), variant, self.grid),
+                              '%s-np%d%s%s' % (model, n_p, suffix,
+                                               '' if seed is None
+                                               else '-seed%d' % seed))
+        self.case = os.path.join(runs, folder)
         self.result_file = os.path.join(self.case, 'result.json')
+        # the small result kept with the report (committed)
+        self.kept_file = (os.path.join(keep, folder, 'result.json')
+                          if keep else None)
         self.stopping = threading.Event()
         self.finished = threading.Event()
 
     def label(self):
-        return 'bed %s %s %s %s n_p %d deltaT %s' % (
+        return 'bed %s %s %s %s n_p %d%s deltaT %s' % (
             self.bed, self.variant, self.grid, self.model, self.n_p,
+            '' if self.seed is None else ' seed %d' % self.seed,
             'adaptive' if self.delta_t is None else '%g' % self.delta_t)
 
+    def _found(self):
+        """The run's result.json: in the run folder or kept."""
+        for f in (self.result_file, self.kept_file):
+            if f and os.path.exists(f):
+                return f
+        return None
+
     def done(self):
-        return os.path.exists(self.result_file)
+        return self._found() is not None
 
     def result(self):
         """The run's result.json, with the role the sweep gives it now (a
         completed sweep run may serve the stability map: its simulated time
         is in the result)."""
-        with open(self.result_file) as f:
+        with open(self._found()) as f:
             res = json.load(f)
         res['role'] = 'sweep' if self.want_profiles else 'stability'
         return res
 
     # ------------------------------------------------------------ running
     def _make(self):
-        tutorial = os.path.join(ROOT, 'tutorials', 'bubblingBed%s' % self.bed)
-        shutil.copytree(tutorial, self.case)
+        shutil.copytree(tutorial_dir(self.bed), self.case)
         settings = os.path.join(self.case, 'system', 'caseSettings')
         for key, value in (('nx', self.nx), ('ny', self.ny),
                            ('deltaT', self.delta_t),
@@ -98,6 +131,11 @@ class Run:
             subprocess.run(['foamDictionary', '-entry', '%s/%s' % (self.variant, key),
                             '-set', str(value), settings], check=True,
                            stdout=subprocess.DEVNULL)
+        if self.seed is not None:
+            subprocess.run(['foamDictionary', '-entry', 'seed', '-set',
+                            str(self.seed),
+                            os.path.join(self.case, 'system', 'packedBedDict')],
+                           check=True, stdout=subprocess.DEVNULL)
         # a given step is fixed; None: the tutorial's adaptive step
         subprocess.run(['foamDictionary', '-entry', 'adjustTimeStep', '-set',
                         'yes' if self.delta_t is None else 'no', settings],
@@ -226,9 +264,19 @@ class Run:
         # what this run shared the machine with (the call that ended it)
         res['side_by_side'] = self.side_by_side
         res['cores'] = os.cpu_count()
-        with open(self.result_file, 'w') as f:
-            json.dump(res, f, indent=1)
+        self._save(res)
+        if self.kept_file:
+            prune_clouds(self.case)
         return res
+
+    def _save(self, res):
+        """result.json in the run folder and, if kept, with the report."""
+        res['seed'] = self.seed
+        for path in (self.result_file, self.kept_file):
+            if path:
+                os.makedirs(os.path.dirname(path), exist_ok=True)
+                with open(path, 'w') as f:
+                    json.dump(res, f, indent=1)
 
     # ---------------------------------------------------------- measuring
     def measure(self, rc):
@@ -264,18 +312,43 @@ class Run:
                                        if simulated > 0 else None)
         res['steps'] = sum(len(p['Time']) for p in parts)
         if res['outcome'] == 'ok':
-            lost = solids_above(self.case, self.snapshots(), LOST_HEIGHT)
+            try:
+                high = dict_number(os.path.join(self.case, 'system',
+                                                'caseSettings'), 'lostHeight')
+            except ValueError:
+                high = LOST_HEIGHT
+            lost = solids_above(self.case, self.snapshots(), high)
             res['solids_above'] = lost
             if lost > LOST_SHARE:
                 res.update(outcome='failed', fail_time=self.end_time,
                            reason='bed lost: %.0f%% of the solids above %g '
-                           'static bed heights' % (100*lost, LOST_HEIGHT))
+                           'static bed heights' % (100*lost, high))
         if res['outcome'] == 'ok' and self.want_profiles:
             try:
                 res.update(self.profiles())
             except ValueError as e:      # too few snapshots to average
                 res['profile_error'] = str(e)
+        if res['outcome'] == 'ok' and self.want_profiles and self.heights:
+            try:
+                res.update(runmeasures.measure(self.case, self.stats_from,
+                                               self.end_time, self.heights))
+            except ValueError as e:
+                res['measure_error'] = str(e)
         return res
+
+    def remeasure(self):
+        """Measure a completed run again from its case folder (after a
+        change of what is measured), keeping what only its execution knew
+        (wall clock, CPU, what ran beside it). False if the case is gone."""
+        if not (self.done() and os.path.isdir(self.case)):
+            return False
+        old = self.result()
+        rc = 0 if old['outcome'] != 'crashed' else 1
+        res = self.measure(rc)
+        for key in ('elapsed_s', 'cpu_s', 'resumed', 'side_by_side', 'cores'):
+            res[key] = old.get(key)
+        self._save(res)
+        return True
 
     def snapshots(self):
         """The written times in the statistics window."""
@@ -295,6 +368,17 @@ class Run:
         out.update(lateral_profiles(self.case, self.stats_from,
                                     self.end_time))
         return out
+
+
+def prune_clouds(case):
+    """Remove the parcels of every written time but the last (a completed
+    run's fields stay for measuring again; n_p = 1 of the reference bed
+    writes 20 MB of parcels every 0.05 s)."""
+    dirs = [case] + [os.path.join(case, d) for d in os.listdir(case)
+                     if d.startswith('processor')]
+    for d in dirs:
+        for t in time_dirs(d)[:-1]:
+            shutil.rmtree(os.path.join(d, t, 'lagrangian'), ignore_errors=True)
 
 
 def solver_processes(case):

@@ -50,6 +50,16 @@ def groups(results):
     return out
 
 
+def step_text(dt):
+    """A run's time step for the tables: its value, or adaptive (None)."""
+    return 'adaptive' if dt is None else '%g' % dt
+
+
+def step_order(dt):
+    """Sort key of time steps: the adaptive step (None) first."""
+    return -1.0 if dt is None else dt
+
+
 def cells(grid):
     nx, ny = map(int, grid.split('x'))
     return nx*ny
@@ -79,10 +89,11 @@ def write(results, out, settings):
                     'wall_per_simulated_s', 'cpu_s', 'resumed',
                     'side_by_side'])
         for r in sorted(results, key=lambda r: (r['bed'], cells(r['grid']),
-                                                r['model'], r['delta_t'],
+                                                r['model'],
+                                                step_order(r['delta_t']),
                                                 r['n_p'])):
             w.writerow([r['bed'], r['variant'], r['grid'], r['model'], r['n_p'],
-                        r['delta_t'], r['parcels'], r['outcome'],
+                        step_text(r['delta_t']), r['parcels'], r['outcome'],
                         r['fail_time'], r['reason'],
                         r['end_time'], simulated(r), r['steps'],
                         round(r['wall_s'], 1),
@@ -117,8 +128,8 @@ def write(results, out, settings):
 
 def section(bed, variant, grid, runs, devs, models, tag):
     steps = ', '.join('%s %s s' % (NAMES.get(m, m), ', '.join(
-        '%g' % t for t in sorted(set(r['delta_t'] for r in runs
-                                     if r['model'] == m))))
+        step_text(t) for t in sorted(set(r['delta_t'] for r in runs
+                                         if r['model'] == m), key=step_order)))
         for m in models if any(r['model'] == m for r in runs))
     lines = ['## Bed %s, %s grid %s' % (bed, variant, grid), '',
              'Time step: %s.' % steps, '',
@@ -366,13 +377,15 @@ def plot_speed(plt, runs, devs, path, bed):
 def stability(plt, results, models, out):
     """The map (grid, n_p, method) -> ok / failed at time, per bed."""
     rows = sorted(results, key=lambda r: (r['bed'], cells(r['grid']),
-                                          r['model'], r['delta_t'], r['n_p']))
+                                          r['model'], step_order(r['delta_t']),
+                                          r['n_p']))
     with open(os.path.join(out, 'stability.csv'), 'w', newline='') as f:
         w = csv.writer(f)
         w.writerow(['bed', 'grid', 'model', 'deltaT_s', 'n_p', 'outcome',
                     'fail_time_s', 'reason', 'simulated_s'])
         for r in rows:
-            w.writerow([r['bed'], r['grid'], r['model'], r['delta_t'], r['n_p'],
+            w.writerow([r['bed'], r['grid'], r['model'], step_text(r['delta_t']),
+                        r['n_p'],
                         r['outcome'], r['fail_time'], r['reason'],
                         simulated(r)])
     beds = sorted(set(r['bed'] for r in results))
@@ -393,9 +406,9 @@ def stability(plt, results, models, out):
         keys = [(grid, m, dt) for grid in grids for m in models
                 for dt in sorted(set(r['delta_t'] for r in results
                                      if r['bed'] == bed and r['grid'] == grid
-                                     and r['model'] == m))]
+                                     and r['model'] == m), key=step_order)]
         for y, (grid, m, dt) in enumerate(keys):
-            labels.append('%s %s dt %g' % (grid, m, dt))
+            labels.append('%s %s dt %s' % (grid, m, step_text(dt)))
             sel = [r for r in results if r['bed'] == bed
                    and r['grid'] == grid and r['model'] == m
                    and r['delta_t'] == dt]
@@ -407,8 +420,8 @@ def stability(plt, results, models, out):
                     ax.annotate('%s s' % r['fail_time'], (r['n_p'], y),
                                 textcoords='offset points', xytext=(5, 5),
                                 fontsize=7)
-            lines.append('| %s | %s | %s | %g | %s | %s | %s |' % (
-                bed, grid, NAMES.get(m, m), dt,
+            lines.append('| %s | %s | %s | %s | %s | %s | %s |' % (
+                bed, grid, NAMES.get(m, m), step_text(dt),
                 ', '.join(str(r['n_p']) for r in sel if r['outcome'] == 'ok')
                 or '-',
                 ', '.join('%d: %s at %s' % (r['n_p'], r['reason'] or

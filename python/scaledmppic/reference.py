@@ -1,0 +1,467 @@
+# -----------------------------------------------------------------------------
+# scaledmppic.reference: the reference study's errors and report
+# (validation/Allrun -bed reference) - every run of either method against
+# the one answer both share, n_p = 1 (k = 1: the factor 1/k^m is 1 and the
+# classic and the scaled method are the same model).
+#
+# The reference is the mean over the n_p = 1 seeds. The error of a run is
+#   axial:   rms over the bed rows (the reference's eps_s above 0.02) of
+#            eps_s(z) - eps_s,ref(z);
+#   lateral: rms across the width of eps_s and of v_p, averaged over the
+#            profile heights;
+#   height:  |H - H_ref| of the mean bed height;
+#   bubbling: |f - f_ref| of the inlet pressure's dominant frequency and
+#            |rms - rms_ref| of its fluctuation.
+# A (method, n_p) with several seeds gives the mean error, its seed-to-seed
+# standard deviation (the spread) and a 90% interval of the mean (Student's
+# t). The reference seeds themselves give the floor: each seed against the
+# mean of the others; a method without bias and with the reference's noise
+# scores about that.
+# Needs numpy and matplotlib (Debian's python3).
+# License: GPL-3.0-or-later (see LICENSE)
+# -----------------------------------------------------------------------------
+import csv
+import datetime
+import math
+import os
+
+import numpy as np
+
+from .sweepreport import simulated, machine_share
+
+NAMES = {'none': 'classic (none)', 'similarity': 'scaled (similarity)',
+         'power': 'power', 'reference': 'reference (n_p 1)'}
+COLOURS = {'none': 'tab:red', 'similarity': 'tab:blue', 'power': 'tab:green',
+           'reference': 'black'}
+BED_EPS = 0.02
+# Student's t for a two-sided 90% interval, by degrees of freedom
+T90 = {1: 6.314, 2: 2.920, 3: 2.353, 4: 2.132, 5: 2.015, 6: 1.943,
+       7: 1.895, 8: 1.860, 9: 1.833}
+SUMMARY = ['method', 'n_p', 'k', 'seeds', 'error_axial', 'error_axial_spread',
+           'error_axial_90', 'error_lateral_eps', 'error_lateral_vp',
+           'error_height', 'error_pressure_frequency', 'error_pressure_rms',
+           'wall_s_per_sim_s', 'deltaT', 'max_mean_eps_s',
+           'share_above_packed', 'outcome']
+
+
+def rms(x):
+    x = np.asarray(x, dtype=float)
+    return float(np.sqrt(np.mean(x**2))) if x.size else float('nan')
+
+
+class Reference:
+    """The mean of the n_p = 1 runs' figures."""
+
+    def __init__(self, runs):
+        if not runs:
+            raise ValueError('no completed n_p = 1 run: nothing to measure '
+                             'the others against')
+        self.runs = runs
+        self.axial = np.mean([r['axial'] for r in runs], axis=0)
+        self.mask = self.axial > BED_EPS
+        self.lateral = [dict(eps=np.mean([r['lateral'][i]['eps']
+                                          for r in runs], axis=0),
+                             vp=np.mean([r['lateral'][i]['vp']
+                                         for r in runs], axis=0))
+                        for i in range(len(runs[0]['lateral']))]
+        self.height = float(np.mean([r['bed_height'] for r in runs]))
+        self.freq = float(np.mean([r['pressure_frequency'] for r in runs]))
+        self.prms = float(np.mean([r['pressure_rms'] for r in runs]))
+
+    def without(self, run):
+        """The reference of the other seeds (for a seed's own error)."""
+        others = [r for r in self.runs if r is not run]
+        return Reference(others) if others else None
+
+
+def errors(run, ref):
+    """A run's errors against a reference (dict)."""
+    a = np.asarray(run['axial']) - ref.axial
+    lat = run['lateral']
+    return dict(
+        error_axial=rms(a[ref.mask]),
+        error_lateral_eps=float(np.mean([rms(np.asarray(lat[i]['eps'])
+                                             - ref.lateral[i]['eps'])
+                                         for i in range(len(lat))])),
+        error_lateral_vp=float(np.mean([rms(np.asarray(lat[i]['vp'])
+                                            - ref.lateral[i]['vp'])
+                                        for i in range(len(lat))])),
+        error_height=abs(run['bed_height'] - ref.height),
+        error_pressure_frequency=abs(run['pressure_frequency'] - ref.freq),
+        error_pressure_rms=abs(run['pressure_rms'] - ref.prms))
+
+
+def spread(values):
+    """(mean, seed-to-seed standard deviation, half-width of the 90%
+    interval of the mean); None for the last two with one value."""
+    v = np.asarray(values, dtype=float)
+    if len(v) < 2:
+        return float(v.mean()), None, None
+    s = float(v.std(ddof=1))
+    return float(v.mean()), s, T90.get(len(v) - 1, 1.645)*s/math.sqrt(len(v))
+
+
+def mean_step(r):
+    """The run's mean time step (its steps over the simulated time)."""
+    return simulated(r)/r['steps'] if r.get('steps') else None
+
+
+def summarize(results):
+    """One row per (method, n_p): the reference seeds as method
+    'reference', the other runs per scaling model. Returns (rows, the
+    Reference)."""
+    refs = [r for r in results if r['n_p'] == 1 and r['outcome'] == 'ok'
+            and 'axial_blocks' in r]
+    ref = Reference(refs)
+    groups = {}
+    for r in results:
+        key = ('reference', 1) if r['n_p'] == 1 else (r['model'], r['n_p'])
+        groups.setdefault(key, []).append(r)
+    rows = []
+    for (method, n_p), runs in sorted(groups.items(),
+                                      key=lambda kv: (kv[0][1], kv[0][0])):
+        ok = [r for r in runs if r['outcome'] == 'ok' and 'axial_blocks' in r]
+        row = dict(method=method, n_p=n_p, k=round(n_p**(1/3), 3),
+                   seeds=len(ok), outcome=outcome(runs))
+        errs = []
+        for r in ok:
+            against = ref.without(r) if method == 'reference' else ref
+            if against is not None:
+                errs.append(errors(r, against))
+        for key in ('error_axial', 'error_lateral_eps', 'error_lateral_vp',
+                    'error_height', 'error_pressure_frequency',
+                    'error_pressure_rms'):
+            if errs:
+                m, s, i90 = spread([e[key] for e in errs])
+                row[key] = m
+                if key == 'error_axial':
+                    row['error_axial_spread'], row['error_axial_90'] = s, i90
+                else:
+                    row[key + '_spread'] = s
+        rows.append(row)
+        if ok:
+            row['wall_s_per_sim_s'] = float(np.mean(
+                [r['wall_per_simulated_s'] for r in ok]))
+            row['deltaT'] = float(np.mean([mean_step(r) for r in ok]))
+            row['max_mean_eps_s'] = max(r['max_mean_eps_s'] for r in ok)
+            row['max_snapshot_eps_s'] = max(r['max_snapshot_eps_s'] for r in ok)
+            row['share_above_packed'] = float(np.mean(
+                [r['share_above_packed'] for r in ok]))
+            row['net_flux_ratio'] = float(np.mean(
+                [r['net_flux_rms']/max(r['net_flux_error_rms'], 1e-300)
+                 for r in ok]))
+            row.update(noise_check(ok))
+    return rows, ref
+
+
+def outcome(runs):
+    """ok, or what stopped the runs that did not end well."""
+    bad = [r for r in runs if r['outcome'] != 'ok']
+    if not bad:
+        return 'ok'
+    return '; '.join('%s%s at %.3g s' % (r['outcome'],
+                                         '' if r.get('seed') is None
+                                         else ' (seed %s)' % r['seed'],
+                                         simulated(r)) for r in bad)
+
+
+def noise_check(ok):
+    """The seed-to-seed spread of the axial profile (rms over the bed of
+    the standard deviation across seeds) against the runs' own estimates of
+    the standard error of their means, from the two halves of the window
+    and from its time blocks; with one seed, only the estimates."""
+    mask = np.any([np.asarray(r['axial']) > BED_EPS for r in ok], axis=0)
+    out = dict(
+        halves_noise=float(np.mean([rms(np.asarray(r['axial_noise'])[mask])
+                                    for r in ok])),
+        block_error=float(np.mean([rms(np.asarray(r['axial_block_error'])[mask])
+                                   for r in ok])))
+    if len(ok) >= 2:
+        out['seed_spread'] = rms(np.std([r['axial'] for r in ok], axis=0,
+                                        ddof=1)[mask])
+    return out
+
+
+def equal_error_costs(rows, floor):
+    """For errors of 1.5, 2 and 3 times the floor: the cheapest completed
+    n_p of each method within it, and the cost ratio classic/scaled."""
+    out = []
+    for factor in (1.5, 2.0, 3.0):
+        limit = factor*floor
+        best = {}
+        for m in ('none', 'similarity'):
+            within = [r for r in rows if r['method'] == m and r['outcome'] == 'ok'
+                      and r.get('error_axial') is not None
+                      and r['error_axial'] <= limit]
+            best[m] = min(within, key=lambda r: r['wall_s_per_sim_s'],
+                          default=None)
+        out.append((factor, limit, best['none'], best['similarity']))
+    return out
+
+
+def fmt(x, f='%.4f'):
+    return '-' if x is None or (isinstance(x, float) and math.isnan(x)) \
+        else f % x
+
+
+def write(results, out, settings):
+    """summary.csv, runs.csv, the charts and report.md of the study."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    os.makedirs(out, exist_ok=True)
+    rows, ref = summarize(results)
+    with open(os.path.join(out, 'summary.csv'), 'w', newline='') as f:
+        w = csv.writer(f)
+        w.writerow(SUMMARY)
+        for r in rows:
+            w.writerow([r.get(k) if not isinstance(r.get(k), float)
+                        else '%.6g' % r[k] for k in SUMMARY])
+    with open(os.path.join(out, 'runs.csv'), 'w', newline='') as f:
+        w = csv.writer(f)
+        w.writerow(['model', 'n_p', 'seed', 'parcels', 'outcome', 'fail_time_s',
+                    'reason', 'steps', 'mean_deltaT_s', 'solver_wall_s',
+                    'wall_per_simulated_s', 'bed_height_m',
+                    'pressure_frequency_Hz', 'pressure_rms_Pa',
+                    'max_mean_eps_s', 'max_snapshot_eps_s',
+                    'share_above_packed', 'net_flux_rms', 'net_flux_error_rms',
+                    'side_by_side'])
+        for r in sorted(results, key=lambda r: (r['n_p'], r['model'],
+                                                r.get('seed') or 0)):
+            okr = r['outcome'] == 'ok' and 'axial_blocks' in r
+            w.writerow([r['model'], r['n_p'], r.get('seed'), r['parcels'],
+                        r['outcome'], r.get('fail_time'), r.get('reason'),
+                        r['steps'], fmt(mean_step(r), '%.3e'),
+                        round(r['wall_s'], 1),
+                        fmt(r.get('wall_per_simulated_s'), '%.2f')]
+                       + ([fmt(r[k], f) for k, f in (
+                           ('bed_height', '%.4f'),
+                           ('pressure_frequency', '%.3f'),
+                           ('pressure_rms', '%.2f'),
+                           ('max_mean_eps_s', '%.3f'),
+                           ('max_snapshot_eps_s', '%.3f'),
+                           ('share_above_packed', '%.4f'),
+                           ('net_flux_rms', '%.2e'),
+                           ('net_flux_error_rms', '%.2e'))]
+                          if okr else [''] * 8)
+                       + [r.get('side_by_side')])
+    plot_chart(plt, rows, os.path.join(out, 'reference-speed-accuracy.png'))
+    plot_profiles(plt, results, ref, os.path.join(out, 'reference-profiles.png'))
+    plot_errors(plt, rows, os.path.join(out, 'reference-errors.png'))
+    with open(os.path.join(out, 'report.md'), 'w') as f:
+        f.write('\n'.join(report_lines(results, rows, ref, settings)) + '\n')
+    return rows
+
+
+def floor_of(rows):
+    r = [x for x in rows if x['method'] == 'reference']
+    return r[0].get('error_axial') if r else None
+
+
+def report_lines(results, rows, ref, settings):
+    floor = floor_of(rows)
+    lines = [
+        '# The reference study: both methods against n_p = 1', '',
+        'Written by `validation/Allrun -bed reference` on %s from %d runs '
+        '(%d rank(s) each, %s). Bed: `tutorials/referenceBed`; every figure '
+        'below is what these runs measured; the errors are against the mean '
+        'of the %d n_p = 1 seed(s) (python/scaledmppic/reference.py says how '
+        'each is computed).' % (
+            datetime.date.today().isoformat(), len(results),
+            settings.get('ranks', 1),
+            machine_share(results), len(ref.runs)), '']
+    lines += ['## Errors against n_p = 1', '',
+              '| method | n_p | k | seeds | axial eps_s (spread; 90%) | '
+              'lateral eps_s | lateral v_p (m/s) | bed height (m) | '
+              'p frequency (Hz) | p rms (Pa) | wall s / sim s | mean step (s) | '
+              'max mean eps_s | outcome |',
+              '|---|---|---|---|---|---|---|---|---|---|---|---|---|---|']
+    for r in rows:
+        lines.append('| %s | %d | %.2f | %d | %s (%s; %s) | %s | %s | %s | %s '
+                     '| %s | %s | %s | %s | %s |' % (
+                         NAMES.get(r['method'], r['method']), r['n_p'], r['k'],
+                         r['seeds'], fmt(r.get('error_axial')),
+                         fmt(r.get('error_axial_spread')),
+                         fmt(r.get('error_axial_90')),
+                         fmt(r.get('error_lateral_eps')),
+                         fmt(r.get('error_lateral_vp')),
+                         fmt(r.get('error_height')),
+                         fmt(r.get('error_pressure_frequency'), '%.2f'),
+                         fmt(r.get('error_pressure_rms'), '%.1f'),
+                         fmt(r.get('wall_s_per_sim_s'), '%.1f'),
+                         fmt(r.get('deltaT'), '%.2e'),
+                         fmt(r.get('max_mean_eps_s'), '%.3f'), r['outcome']))
+    lines += ['', 'The reference row is each n_p = 1 seed against the mean '
+              'of the other seeds: the error that noise alone gives (the '
+              'floor). Charts: `reference-speed-accuracy.png` (axial error '
+              'against wall time, bars: seed spread), `reference-errors.png` '
+              '(every error against n_p), `reference-profiles.png`.', '']
+    lines += reading(rows, floor)
+    lines += ['## Statistics', '']
+    lines += ['| method | n_p | seeds | halves noise | block error | seed '
+              'spread | net flux / its error | share of bed cell-time above '
+              'alphaPacked | max snapshot eps_s |',
+              '|---|---|---|---|---|---|---|---|---|']
+    for r in rows:
+        if 'halves_noise' not in r:
+            continue
+        lines.append('| %s | %d | %d | %s | %s | %s | %s | %s | %s |' % (
+            NAMES.get(r['method'], r['method']), r['n_p'], r['seeds'],
+            fmt(r['halves_noise']), fmt(r['block_error']),
+            fmt(r.get('seed_spread')), fmt(r.get('net_flux_ratio'), '%.2f'),
+            fmt(r.get('share_above_packed')),
+            fmt(r.get('max_snapshot_eps_s'), '%.3f')))
+    lines += ['', 'Noise columns: rms over the bed of the axial profile\'s '
+              'standard error from the two halves of the window, from %d time '
+              'blocks, and the seed-to-seed standard deviation. Net flux: the '
+              'rms over the bed rows of the time-averaged net solids flux '
+              'against the rms of its block error (about 1: zero within '
+              'noise, the start-up has ended).' % results[0].get('blocks', 5),
+              '']
+    return lines
+
+
+def reading(rows, floor):
+    """Sentences from the numbers: at each n_p, which method is closer."""
+    out = ['## Reading', '']
+    if floor is None:
+        out += ['One n_p = 1 seed only: no floor yet (the seeds give it).', '']
+    else:
+        out += ['The floor (n_p = 1 seeds against each other): axial error '
+                '%.4f.' % floor, '']
+    by_np = {}
+    for r in rows:
+        if r['method'] in ('none', 'similarity'):
+            by_np.setdefault(r['n_p'], {})[r['method']] = r
+    for n_p in sorted(by_np):
+        pair = by_np[n_p]
+        c, s = pair.get('none'), pair.get('similarity')
+        if not (c and s):
+            continue
+        if c['outcome'] != 'ok' or s['outcome'] != 'ok':
+            out.append('- n_p %d: classic %s, scaled %s.' % (
+                n_p, c['outcome'], s['outcome']))
+            continue
+        ec, es = c.get('error_axial'), s.get('error_axial')
+        if ec is None or es is None:
+            continue
+        ic = c.get('error_axial_90')
+        is_ = s.get('error_axial_90')
+        if ic is not None and is_ is not None:
+            apart = abs(ec - es) > ic + is_
+            how = ('apart beyond their 90%% intervals (%.4f, %.4f)' % (ic, is_)
+                   if apart else 'within their 90%% intervals (%.4f, %.4f): '
+                   'not separated' % (ic, is_))
+        else:
+            how = 'one seed each: no interval'
+        closer = 'scaled' if es < ec else 'classic'
+        out.append('- n_p %d (k %.1f): axial error classic %.4f, scaled %.4f; '
+                   'the %s method is closer, %s; cost %.1f and %.1f wall s '
+                   'per simulated s.' % (n_p, c['k'], ec, es, closer, how,
+                                          c['wall_s_per_sim_s'],
+                                          s['wall_s_per_sim_s']))
+    if floor:
+        out += ['', 'At equal axial error (the cheapest n_p of each method '
+                'within the error; ratio classic/scaled):', '']
+        for factor, limit, c, s in equal_error_costs(rows, floor):
+            if c and s:
+                out.append('- within %.1fx the floor (%.4f): classic n_p %d '
+                           '(%.1f), scaled n_p %d (%.1f): %.2fx' % (
+                               factor, limit, c['n_p'], c['wall_s_per_sim_s'],
+                               s['n_p'], s['wall_s_per_sim_s'],
+                               c['wall_s_per_sim_s']/s['wall_s_per_sim_s']))
+            else:
+                out.append('- within %.1fx the floor (%.4f): classic %s, '
+                           'scaled %s' % (factor, limit,
+                                          'n_p %d' % c['n_p'] if c else 'none',
+                                          'n_p %d' % s['n_p'] if s else 'none'))
+    out.append('')
+    return out
+
+
+def plot_chart(plt, rows, path):
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    floor = floor_of(rows)
+    for m in ('none', 'similarity'):
+        sel = [r for r in rows if r['method'] == m and r.get('error_axial')
+               is not None]
+        if not sel:
+            continue
+        x = [r['wall_s_per_sim_s'] for r in sel]
+        y = [r['error_axial'] for r in sel]
+        e = [r.get('error_axial_spread') or 0 for r in sel]
+        ax.errorbar(x, y, yerr=e, fmt='o-', color=COLOURS[m], capsize=3,
+                    label=NAMES[m])
+        for xi, yi, r in zip(x, y, sel):
+            ax.annotate('%d' % r['n_p'], (xi, yi), textcoords='offset points',
+                        xytext=(4, 4), fontsize=8, color=COLOURS[m])
+    if floor:
+        ax.axhline(floor, color='k', ls='--', lw=1,
+                   label='floor: n_p 1 seeds against each other')
+    ref = [r for r in rows if r['method'] == 'reference']
+    if ref and ref[0].get('wall_s_per_sim_s'):
+        ax.axvline(ref[0]['wall_s_per_sim_s'], color='k', ls=':', lw=1,
+                   label='cost of n_p 1')
+    ax.set_xscale('log')
+    ax.set_xlabel('wall seconds per simulated second (log)')
+    ax.set_ylabel('axial eps_s error against n_p = 1 (rms)')
+    ax.set_title('Reference bed: error against cost (labels: n_p)')
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_errors(plt, rows, path):
+    keys = [('error_axial', 'axial eps_s'), ('error_lateral_eps',
+                                             'lateral eps_s'),
+            ('error_lateral_vp', 'lateral v_p (m/s)'),
+            ('error_height', 'bed height (m)'),
+            ('error_pressure_frequency', 'inlet p frequency (Hz)'),
+            ('error_pressure_rms', 'inlet p rms (Pa)')]
+    fig, axes = plt.subplots(2, 3, figsize=(11, 6))
+    ref = [r for r in rows if r['method'] == 'reference']
+    for ax, (key, title) in zip(axes.flat, keys):
+        for m in ('none', 'similarity'):
+            sel = [r for r in rows if r['method'] == m and r.get(key)
+                   is not None]
+            if sel:
+                spread_key = ('error_axial_spread' if key == 'error_axial'
+                              else key + '_spread')
+                ax.errorbar([r['n_p'] for r in sel], [r[key] for r in sel],
+                            yerr=[r.get(spread_key) or 0 for r in sel],
+                            fmt='o-', color=COLOURS[m], capsize=3,
+                            label=NAMES[m])
+        if ref and ref[0].get(key) is not None:
+            ax.axhline(ref[0][key], color='k', ls='--', lw=1, label='floor')
+        ax.set_xscale('log')
+        ax.set_xlabel('n_p')
+        ax.set_title(title, fontsize=9)
+    axes.flat[0].legend(fontsize=7)
+    fig.suptitle('Errors against n_p = 1 (bars: seed spread)')
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def plot_profiles(plt, results, ref, path):
+    fig, axes = plt.subplots(1, 2, figsize=(9, 4.5), sharey=True)
+    for ax, m in zip(axes, ('none', 'similarity')):
+        z = np.asarray(ref.runs[0]['z'])
+        ax.plot(ref.axial, z, 'k-', lw=2, label='n_p 1 (mean of seeds)')
+        sel = sorted((r for r in results if r['model'] == m and r['n_p'] > 1
+                      and r['outcome'] == 'ok' and 'axial' in r
+                      and r.get('seed') in (None, 1)), key=lambda r: r['n_p'])
+        cmap = plt.get_cmap('viridis')
+        for i, r in enumerate(sel):
+            ax.plot(r['axial'], z, color=cmap(i/max(1, len(sel) - 1)),
+                    lw=1, label='n_p %d' % r['n_p'])
+        ax.set_title(NAMES[m])
+        ax.set_xlabel('eps_s (width average, time average)')
+        ax.legend(fontsize=7)
+    axes[0].set_ylabel('height (m)')
+    top = float(np.asarray(ref.runs[0]['z'])[ref.mask].max()) * 1.3
+    axes[0].set_ylim(0, top)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)

@@ -1,0 +1,239 @@
+# -----------------------------------------------------------------------------
+# scaledmppic.runmeasures: what the reference study measures in one run, from
+# what OpenFOAM and our function objects wrote (validation/Allrun -bed
+# reference; sweep.Run calls measure() for a run given lateral heights).
+#
+# - Time blocks: fieldAverage's mean M(t) from the window's start t0 is
+#   written at every written time, so the mean over a block [ta, tb] is
+#   (M(tb) (tb - t0) - M(ta) (ta - t0)) / (tb - ta). The blocks' scatter
+#   gives a standard error of the whole window's mean, std(blocks)/sqrt(B),
+#   that sees swings slower than half the window (the halves estimate of
+#   bedstats has one degree of freedom).
+# - The axial eps_s profile per block (1 - alpha.air, width averages).
+# - Lateral eps_s and v_p (sum n_p V_p U_p / sum n_p V_p, from the means of
+#   kinematicCloud:alphasU and :alphas) across the width at given heights.
+# - The bed height (bedMonitor's, weighted by the step) and the inlet
+#   pressure (inletPressure): its rms about its mean and its dominant
+#   frequency (the peak of the mean periodogram of the blocks, Hann window).
+# - The net solids flux per row, mean(alphasU_y) width-averaged: zero at
+#   every height in a closed bed at steady state, so |flux| within its block
+#   error says that the start-up has ended.
+# - Packing: the largest time-averaged cell eps_s (gas side, 1 - alpha.air,
+#   and the parcels' cell sums, kinematicCloud:alphas), the largest
+#   instantaneous one of the written snapshots, and the share of cell-time
+#   (bed cells: time-averaged eps_s above 0.1) above alphaPacked.
+# Needs numpy (Debian's python3). License: GPL-3.0-or-later (see LICENSE)
+# -----------------------------------------------------------------------------
+import os
+
+import numpy as np
+
+from .foamio import (read_internal, grid_indices, case_setting, time_dirs,
+                     read_dat)
+
+BLOCKS = 5              # time blocks of the window (2 s each over 10 s)
+BED_CELL_EPS = 0.1      # a cell of the bed: time-averaged eps_s above this
+CLOUD = 'kinematicCloud'
+
+
+class Grid:
+    """Rows and columns of a structured nx x ny bed case."""
+
+    def __init__(self, case):
+        C = read_internal(os.path.join(case, '0', 'C'))
+        self.n = len(C)
+        self.nx = int(case_setting(case, 'nx'))
+        self.ny = int(case_setting(case, 'ny'))
+        self.width = case_setting(case, 'width')
+        self.height = case_setting(case, 'height')
+        ix, iy = grid_indices(C, 0, 0, self.width, self.height, self.nx,
+                              self.ny)
+        self.ix, self.iy = np.array(ix), np.array(iy)
+        self.z = (np.arange(self.ny) + 0.5)*self.height/self.ny
+        self.x = (np.arange(self.nx) + 0.5)*self.width/self.nx
+
+    def rows_of(self, values):
+        """Width averages per row of a cell field."""
+        return np.bincount(self.iy, weights=values, minlength=self.ny)/self.nx
+
+    def row(self, height):
+        """The cells of the row at height, ordered across the width."""
+        r = int(min(self.ny - 1, height/self.height*self.ny))
+        cells = np.nonzero(self.iy == r)[0]
+        return cells[np.argsort(self.ix[cells])]
+
+
+def block_bounds(case, t0, t1, blocks=BLOCKS):
+    """Written times (folder names) nearest the bounds of `blocks` equal
+    parts of [t0, t1]; the first bound is t0 itself (None: no mean yet)."""
+    tt = [t for t in time_dirs(case, t0, t1) if float(t) > t0 + 1e-9]
+    if not tt or abs(float(tt[-1]) - t1) > 1e-9:
+        raise ValueError('%s: no time %g written (the end of the window)'
+                         % (case, t1))
+    bounds = [None]
+    for b in range(1, blocks + 1):
+        want = t0 + b*(t1 - t0)/blocks
+        bounds.append(min(tt, key=lambda t: abs(float(t) - want)))
+    if len(set(bounds[1:])) < blocks:
+        raise ValueError('%s: too few written times for %d blocks of '
+                         '[%g, %g] s' % (case, blocks, t0, t1))
+    return bounds
+
+
+def block_means(case, field, bounds, t0, n=None):
+    """The means of a field over the blocks between the bounds, from
+    fieldAverage's <field>Mean (averaging from t0)."""
+    out, prev, ta = [], 0.0, t0
+    for t in bounds[1:]:
+        tb = float(t)
+        cur = np.array(read_internal(os.path.join(case, t, field + 'Mean'),
+                                     n))*(tb - t0)
+        out.append((cur - prev)/(tb - ta))
+        prev, ta = cur, tb
+    return out
+
+
+def standard_error(blocks):
+    """std(blocks)/sqrt(B) at each point: the standard error of the mean of
+    B equal blocks taken as independent."""
+    b = np.asarray(blocks, dtype=float)
+    if len(b) < 2:
+        raise ValueError('a standard error needs at least two blocks')
+    return b.std(axis=0, ddof=1)/np.sqrt(len(b))
+
+
+def table_window(case, name, column, t0, t1):
+    """(times, steps, values) of a function object's table column in
+    (t0, t1] (steps: the time each row stands for)."""
+    tab = read_dat(case, name)
+    t = np.array(tab.get('Time', []))
+    if column not in tab or not len(t):
+        raise ValueError('%s: no column %s in postProcessing/%s'
+                         % (case, column, name))
+    v = np.array(tab[column])
+    dt = np.diff(np.concatenate([[t[0]], t]))
+    sel = (t > t0 + 1e-12) & (t <= t1 + 1e-12)
+    return t[sel], dt[sel], v[sel]
+
+
+def weighted_blocks(t, w, v, t0, t1, blocks=BLOCKS):
+    """Means of v weighted by w over equal blocks of [t0, t1]."""
+    edges = np.linspace(t0, t1, blocks + 1)
+    out = []
+    for a, b in zip(edges[:-1], edges[1:]):
+        s = (t > a) & (t <= b + 1e-12)
+        out.append(float(np.sum(w[s]*v[s])/max(np.sum(w[s]), 1e-300)))
+    return out
+
+
+def pressure_statistics(t, p, t0, t1, blocks=BLOCKS, dt=1e-3):
+    """The inlet pressure over [t0, t1]: (rms about the mean, dominant
+    frequency in Hz, block rms values, block frequencies). Resampled onto a
+    uniform dt (adaptive steps); each block's periodogram with a Hann
+    window, the frequency of the mean periodogram's peak above 0.25 Hz."""
+    grid = np.arange(t0, t1, dt)
+    if len(t) < 8 or len(grid) < 8*blocks:
+        raise ValueError('too few pressure samples for the statistics')
+    q = np.interp(grid, t, p)
+    parts = np.array_split(q - q.mean(), blocks)
+    n = min(len(x) for x in parts)
+    freqs = np.fft.rfftfreq(n, dt)
+    spectra, block_f = [], []
+    for x in parts:
+        x = x[:n] - x[:n].mean()
+        s = np.abs(np.fft.rfft(x*np.hanning(n)))**2
+        spectra.append(s)
+        block_f.append(float(freqs[np.argmax(np.where(freqs > 0.25, s, 0))]))
+    mean = np.mean(spectra, axis=0)
+    peak = float(freqs[np.argmax(np.where(freqs > 0.25, mean, 0))])
+    return (float(np.std(q)), peak,
+            [float(np.std(x)) for x in parts], block_f)
+
+
+def packing_limit(case):
+    """alphaPacked of the case's packing model's particle stress model."""
+    import re
+    text = open(os.path.join(case, 'constant', 'cloudProperties')).read()
+    m = re.search(r'alphaPacked\s+([0-9.eE+-]+)\s*;', text)
+    return float(m.group(1)) if m else 0.6
+
+
+def measure(case, t0, t1, heights, blocks=BLOCKS):
+    """The reference study's figures of one completed run (a dict of
+    lists and floats for result.json)."""
+    g = Grid(case)
+    bounds = block_bounds(case, t0, t1, blocks)
+    out = dict(blocks=blocks, block_times=[t0] + [float(b) for b in bounds[1:]])
+
+    # axial eps_s per block
+    gas = block_means(case, 'alpha.air', bounds, t0, g.n)
+    axial = [g.rows_of(1 - a) for a in gas]
+    out['axial_blocks'] = [a.tolist() for a in axial]
+    out['axial_block_error'] = standard_error(axial).tolist()
+
+    # lateral eps_s and v_p at each height, whole window and blocks
+    alphas = block_means(case, CLOUD + ':alphas', bounds, t0, g.n)
+    flux = block_means(case, CLOUD + ':alphasU', bounds, t0, g.n)
+    lateral = []
+    for h in heights:
+        cells = g.row(h)
+        eps_b = [1 - a[cells] for a in gas]
+        vp_b = [f[cells, 1]/np.maximum(s[cells], 1e-12)
+                for f, s in zip(flux, alphas)]
+        s_all = np.mean([s[cells] for s in alphas], axis=0)
+        f_all = np.mean([f[cells, 1] for f in flux], axis=0)
+        lateral.append(dict(
+            height=h, eps=np.mean(eps_b, axis=0).tolist(),
+            eps_error=standard_error(eps_b).tolist(),
+            vp=(f_all/np.maximum(s_all, 1e-12)).tolist(),
+            vp_error=standard_error(vp_b).tolist()))
+    out['x'] = g.x.tolist()
+    out['lateral'] = lateral
+
+    # the net solids flux per row: zero in a closed bed at steady state
+    net = [g.rows_of(f[:, 1]) for f in flux]
+    mean_net = np.mean(net, axis=0)
+    net_error = standard_error(net)
+    eps_mean = np.mean(axial, axis=0)
+    bed_rows = eps_mean > BED_CELL_EPS
+    out['net_flux'] = mean_net.tolist()
+    out['net_flux_error'] = net_error.tolist()
+    out['net_flux_rms'] = float(np.sqrt(np.mean(mean_net[bed_rows]**2)))
+    out['net_flux_error_rms'] = float(np.sqrt(np.mean(net_error[bed_rows]**2)))
+    # its scale: the rms of the rows' upward and downward solids flux
+    up = [g.rows_of(np.abs(f[:, 1])) for f in flux]
+    out['solids_flux_scale'] = float(np.sqrt(np.mean(
+        np.mean(up, axis=0)[bed_rows]**2)))
+
+    # bed height and inlet pressure
+    t, w, hb = table_window(case, 'bedMonitor', 'bedHeight', t0, t1)
+    hblocks = weighted_blocks(t, w, hb, t0, t1, blocks)
+    out['bed_height'] = float(np.sum(w*hb)/np.sum(w))
+    out['bed_height_blocks'] = hblocks
+    out['bed_height_error'] = float(standard_error(hblocks))
+    t, _, p = table_window(case, 'inletPressure', 'areaAverage(p)', t0, t1)
+    rms, freq, rms_b, freq_b = pressure_statistics(t, p, t0, t1, blocks)
+    out.update(pressure_rms=rms, pressure_frequency=freq,
+               pressure_rms_blocks=rms_b, pressure_frequency_blocks=freq_b,
+               pressure_rms_error=float(standard_error(rms_b)),
+               pressure_frequency_error=float(standard_error(freq_b)))
+
+    # packing
+    packed = packing_limit(case)
+    gas_mean = 1 - np.mean(gas, axis=0)
+    out['alpha_packed'] = packed
+    out['max_mean_eps_s'] = float(gas_mean.max())
+    out['max_mean_cell_sum'] = float(np.mean(alphas, axis=0).max())
+    bed = gas_mean > BED_CELL_EPS
+    snaps = [s for s in time_dirs(case, t0, t1) if float(s) > t0 + 1e-9]
+    above, count, peak = 0, 0, 0.0
+    for s in snaps:
+        e = 1 - np.array(read_internal(os.path.join(case, s, 'alpha.air'),
+                                       g.n))
+        above += int(np.sum(e[bed] > packed))
+        count += int(np.sum(bed))
+        peak = max(peak, float(e.max()))
+    out['share_above_packed'] = above/max(count, 1)
+    out['max_snapshot_eps_s'] = peak
+    out['snapshots'] = len(snaps)
+    return out

@@ -1,0 +1,119 @@
+# -----------------------------------------------------------------------------
+# The reference study's arithmetic on synthetic runs (no OpenFOAM): errors
+# against the mean of the n_p = 1 seeds, the leave-one-out floor, the seed
+# spread and its 90% interval, time-block standard errors, the inlet
+# pressure's frequency and rms.
+# License: GPL-3.0-or-later (see LICENSE)
+# -----------------------------------------------------------------------------
+import math
+
+import numpy as np
+import pytest
+
+from scaledmppic import reference as ref
+from scaledmppic import runmeasures as rm
+
+Z = np.linspace(0.0025, 0.2475, 50)
+
+
+def run(model, n_p, seed, axial, height=0.1, freq=3.0, prms=100.0,
+        lateral=None, outcome='ok'):
+    lat = lateral or [dict(height=0.03, eps=[0.5, 0.5], vp=[0.1, -0.1]),
+                      dict(height=0.06, eps=[0.4, 0.4], vp=[0.2, -0.2])]
+    return dict(model=model, n_p=n_p, seed=seed, outcome=outcome,
+                z=Z.tolist(), axial=list(axial), axial_noise=[0.001]*50,
+                axial_blocks=[list(axial)]*5, axial_block_error=[0.002]*50,
+                lateral=lat, bed_height=height, pressure_frequency=freq,
+                pressure_rms=prms, wall_per_simulated_s=10.0*(1 + 1/n_p),
+                steps=1000, end_time=1.0, fail_time=None,
+                max_mean_eps_s=0.58, max_snapshot_eps_s=0.62,
+                share_above_packed=0.01, net_flux_rms=1e-4,
+                net_flux_error_rms=1e-4, wall_s=10.0, parcels=100)
+
+
+def profile(level, top=0.1):
+    return np.where(Z < top, level, 0.0)
+
+
+def test_errors_against_the_mean_of_the_reference_seeds():
+    refs = [run('none', 1, s, profile(0.50 + 0.01*s)) for s in (1, 2, 3)]
+    # reference mean 0.52 in the bed; this run is 0.05 above it everywhere
+    r = run('similarity', 27, 1, profile(0.57), height=0.13, freq=2.5,
+            prms=90.0)
+    rows, reference = ref.summarize(refs + [r])
+    row = [x for x in rows if x['method'] == 'similarity'][0]
+    assert row['error_axial'] == pytest.approx(0.05)
+    assert row['error_height'] == pytest.approx(0.03)
+    assert row['error_pressure_frequency'] == pytest.approx(0.5)
+    assert row['error_pressure_rms'] == pytest.approx(10.0)
+    assert row['error_lateral_eps'] == pytest.approx(0.0)
+    # the freeboard (reference eps_s 0) is outside the bed mask
+    assert reference.mask.sum() == np.sum(Z < 0.1)
+
+
+def test_the_floor_is_each_seed_against_the_others():
+    levels = (0.50, 0.52, 0.57)
+    refs = [run('none', 1, s, profile(v)) for s, v in zip((1, 2, 3), levels)]
+    rows, _ = ref.summarize(refs)
+    floor = rows[0]
+    assert floor['method'] == 'reference' and floor['seeds'] == 3
+    loo = [abs(v - np.mean([w for w in levels if w != v])) for v in levels]
+    assert floor['error_axial'] == pytest.approx(np.mean(loo))
+    assert floor['error_axial_spread'] == pytest.approx(np.std(loo, ddof=1))
+    assert floor['error_axial_90'] == pytest.approx(
+        2.920*np.std(loo, ddof=1)/math.sqrt(3))
+
+
+def test_spread_and_interval():
+    m, s, i90 = ref.spread([1.0, 2.0, 3.0])
+    assert (m, s) == (2.0, 1.0)
+    assert i90 == pytest.approx(2.920/math.sqrt(3))
+    assert ref.spread([4.0]) == (4.0, None, None)
+
+
+def test_a_failed_run_is_named_and_not_scored():
+    refs = [run('none', 1, 1, profile(0.5)), run('none', 1, 2, profile(0.5))]
+    bad = run('similarity', 343, 1, profile(0.9), outcome='failed')
+    bad['fail_time'] = 0.34
+    rows, _ = ref.summarize(refs + [bad])
+    row = [x for x in rows if x['method'] == 'similarity'][0]
+    assert row['outcome'].startswith('failed (seed 1) at 0.34')
+    assert 'error_axial' not in row and row['seeds'] == 0
+
+
+def test_no_reference_is_an_error():
+    with pytest.raises(ValueError, match='n_p = 1'):
+        ref.summarize([run('none', 8, 1, profile(0.5))])
+
+
+def test_block_standard_error():
+    blocks = [[1.0, 2.0], [3.0, 2.0], [5.0, 2.0]]
+    se = rm.standard_error(blocks)
+    assert se[0] == pytest.approx(2.0/math.sqrt(3)) and se[1] == 0.0
+    with pytest.raises(ValueError):
+        rm.standard_error([[1.0]])
+
+
+def test_weighted_blocks():
+    t = np.arange(1, 11)*0.1          # steps of 0.1 s over (0, 1]
+    v = np.where(t <= 0.5 + 1e-9, 1.0, 3.0)
+    assert rm.weighted_blocks(t, np.full(10, 0.1), v, 0.0, 1.0, 2) == \
+        pytest.approx([1.0, 3.0])
+
+
+def test_pressure_frequency_and_rms_of_a_sine_in_noise():
+    rng = np.random.default_rng(3)
+    t = np.sort(rng.uniform(2, 12, 15000))     # uneven steps, as adaptive
+    p = 500 + 40*np.sin(2*math.pi*3.2*t) + rng.normal(0, 10, len(t))
+    rms, freq, rms_b, freq_b = rm.pressure_statistics(t, p, 2.0, 12.0)
+    assert freq == pytest.approx(3.2, abs=0.5)
+    assert rms == pytest.approx(math.sqrt(40**2/2 + 10**2), rel=0.05)
+    assert len(rms_b) == 5 and len(freq_b) == 5
+
+
+def test_sweep_tables_take_the_adaptive_step():
+    from scaledmppic import sweepreport
+    steps = [5e-4, None, 1e-3]
+    assert sorted(steps, key=sweepreport.step_order) == [None, 5e-4, 1e-3]
+    assert [sweepreport.step_text(s) for s in steps] == ['0.0005', 'adaptive',
+                                                         '0.001']
