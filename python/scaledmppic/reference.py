@@ -40,7 +40,7 @@ T90 = {1: 6.314, 2: 2.920, 3: 2.353, 4: 2.132, 5: 2.015, 6: 1.943,
 SUMMARY = ['method', 'n_p', 'k', 'seeds', 'error_axial', 'error_axial_spread',
            'error_axial_90', 'error_lateral_eps', 'error_lateral_vp',
            'error_height', 'error_pressure_frequency', 'error_pressure_rms',
-           'wall_s_per_sim_s', 'deltaT', 'max_mean_eps_s',
+           'wall_s_per_sim_s', 'cpu_s_per_sim_s', 'deltaT', 'max_mean_eps_s',
            'share_above_packed', 'outcome']
 
 
@@ -142,6 +142,10 @@ def summarize(results):
         if ok:
             row['wall_s_per_sim_s'] = float(np.mean(
                 [r['wall_per_simulated_s'] for r in ok]))
+            # CPU seconds (the solver's processes, as bash's times reports
+            # them): less disturbed than wall time when runs share the cores
+            row['cpu_s_per_sim_s'] = float(np.mean(
+                [r['cpu_s']/simulated(r) for r in ok]))
             row['deltaT'] = float(np.mean([mean_step(r) for r in ok]))
             row['max_mean_eps_s'] = max(r['max_mean_eps_s'] for r in ok)
             row['max_snapshot_eps_s'] = max(r['max_snapshot_eps_s'] for r in ok)
@@ -273,12 +277,12 @@ def report_lines(results, rows, ref, settings):
     lines += ['## Errors against n_p = 1', '',
               '| method | n_p | k | seeds | axial eps_s (spread; 90%) | '
               'lateral eps_s | lateral v_p (m/s) | bed height (m) | '
-              'p frequency (Hz) | p rms (Pa) | wall s / sim s | mean step (s) | '
-              'max mean eps_s | outcome |',
-              '|---|---|---|---|---|---|---|---|---|---|---|---|---|---|']
+              'p frequency (Hz) | p rms (Pa) | wall s / sim s | CPU s / sim s | '
+              'mean step (s) | max mean eps_s | outcome |',
+              '|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|']
     for r in rows:
         lines.append('| %s | %d | %.2f | %d | %s (%s; %s) | %s | %s | %s | %s '
-                     '| %s | %s | %s | %s | %s |' % (
+                     '| %s | %s | %s | %s | %s | %s |' % (
                          NAMES.get(r['method'], r['method']), r['n_p'], r['k'],
                          r['seeds'], fmt(r.get('error_axial')),
                          fmt(r.get('error_axial_spread')),
@@ -289,6 +293,7 @@ def report_lines(results, rows, ref, settings):
                          fmt(r.get('error_pressure_frequency'), '%.2f'),
                          fmt(r.get('error_pressure_rms'), '%.1f'),
                          fmt(r.get('wall_s_per_sim_s'), '%.1f'),
+                         fmt(r.get('cpu_s_per_sim_s'), '%.1f'),
                          fmt(r.get('deltaT'), '%.2e'),
                          fmt(r.get('max_mean_eps_s'), '%.3f'), r['outcome']))
     lines += ['', 'The reference row is each n_p = 1 seed against the mean '

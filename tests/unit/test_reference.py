@@ -28,7 +28,7 @@ def run(model, n_p, seed, axial, height=0.1, freq=3.0, prms=100.0,
                 steps=1000, end_time=1.0, fail_time=None,
                 max_mean_eps_s=0.58, max_snapshot_eps_s=0.62,
                 share_above_packed=0.01, net_flux_rms=1e-4,
-                net_flux_error_rms=1e-4, wall_s=10.0, parcels=100)
+                net_flux_error_rms=1e-4, wall_s=10.0, cpu_s=9.0, parcels=100)
 
 
 def profile(level, top=0.1):
