@@ -113,6 +113,11 @@ def test_reduced_reference_study_and_continue_elsewhere(tmp_path):
             assert p.read(8) == b'\x89PNG\r\n\x1a\n', png
     report = open(os.path.join(out, 'report.md')).read()
     assert 'n_p 27 (k 3.0): axial error classic' in report
+    # a completed run keeps its parcels at its last time only
+    raw = str(tmp_path/'runs'/'reference-quick-6x20'/'none-np1-seed1')
+    with_parcels = [t for t in fc.time_dirs(raw)
+                    if os.path.isdir(os.path.join(raw, t, 'lagrangian'))]
+    assert with_parcels == [fc.time_dirs(raw)[-1]], with_parcels
 
     # a fresh machine: no raw runs, the kept results - nothing runs again
     _, log = fc.run(args + ['-runs', str(tmp_path/'elsewhere')],

@@ -28,6 +28,7 @@ import os
 import numpy as np
 
 from .sweepreport import simulated, machine_share
+from .sweep import method_deviation
 
 NAMES = {'none': 'classic (none)', 'similarity': 'scaled (similarity)',
          'power': 'power', 'reference': 'reference (n_p 1)'}
@@ -41,7 +42,7 @@ SUMMARY = ['method', 'n_p', 'k', 'seeds', 'error_axial', 'error_axial_spread',
            'error_axial_90', 'error_lateral_eps', 'error_lateral_vp',
            'error_height', 'error_pressure_frequency', 'error_pressure_rms',
            'wall_s_per_sim_s', 'cpu_s_per_sim_s', 'deltaT', 'max_mean_eps_s',
-           'share_above_packed', 'outcome']
+           'share_above_packed', 'eq44_self', 'outcome']
 
 
 def rms(x):
@@ -155,7 +156,23 @@ def summarize(results):
                 [r['net_flux_rms']/max(r['net_flux_error_rms'], 1e-300)
                  for r in ok]))
             row.update(noise_check(ok))
+    # the paper's Eq. 44 as the earlier sweeps used it: each method's runs
+    # (first seed) against its own smallest n_p above 1
+    for m in set(r['method'] for r in rows) - {'reference'}:
+        first = [r for r in results if r['model'] == m and r['n_p'] > 1
+                 and r.get('seed') in (None, min_seed(results))]
+        dev = method_deviation(first)
+        if dev:
+            for row in rows:
+                if row['method'] == m:
+                    row['eq44_self'] = dev['axial']['per_run'].get(row['n_p'])
+                    row['eq44_reference_n_p'] = dev['reference_n_p']
     return rows, ref
+
+
+def min_seed(results):
+    seeds = [r.get('seed') for r in results if r.get('seed') is not None]
+    return min(seeds) if seeds else None
 
 
 def outcome(runs):
@@ -302,6 +319,21 @@ def report_lines(results, rows, ref, settings):
               'against wall time, bars: seed spread), `reference-errors.png` '
               '(every error against n_p), `reference-profiles.png`.', '']
     lines += reading(rows, floor)
+    eq = [r for r in rows if r.get('eq44_reference_n_p')]
+    if eq:
+        lines += ['Beside it, the paper\'s Eq. 44 as the earlier sweeps used it '
+                  '(each method against its own smallest n_p, %s; axial, '
+                  'first seed): %s.' % (
+                      ', '.join('%s n_p %d' % (NAMES[m], n) for m, n in sorted(
+                          set((r['method'], r['eq44_reference_n_p'])
+                              for r in eq))),
+                      '; '.join('%s n_p %d %s' % (NAMES[r['method']], r['n_p'],
+                                                  fmt(r.get('eq44_self')))
+                                for r in eq if r.get('eq44_self') is not None)),
+                  '']
+    cpu = sum(r.get('cpu_s') or 0 for r in results)/3600
+    lines += ['What the completed runs cost: %.2f CPU hours (the solver and '
+              'its set-up).' % cpu, '']
     lines += ['## Statistics', '']
     lines += ['| method | n_p | seeds | halves noise | block error | seed '
               'spread | net flux / its error | share of bed cell-time above '
