@@ -269,6 +269,7 @@ def write(results, out, settings):
     plot_chart(plt, rows, os.path.join(out, 'reference-speed-accuracy.png'))
     plot_profiles(plt, results, ref, os.path.join(out, 'reference-profiles.png'))
     plot_errors(plt, rows, os.path.join(out, 'reference-errors.png'))
+    plot_lateral(plt, results, ref, os.path.join(out, 'reference-lateral.png'))
     with open(os.path.join(out, 'report.md'), 'w') as f:
         f.write('\n'.join(report_lines(results, rows, ref, settings)) + '\n')
     return rows
@@ -317,7 +318,8 @@ def report_lines(results, rows, ref, settings):
               'of the other seeds: the error that noise alone gives (the '
               'floor). Charts: `reference-speed-accuracy.png` (axial error '
               'against wall time, bars: seed spread), `reference-errors.png` '
-              '(every error against n_p), `reference-profiles.png`.', '']
+              '(every error against n_p), `reference-profiles.png` (axial), '
+              '`reference-lateral.png` (eps_s and v_p across the width).', '']
     lines += reading(rows, floor)
     eq = [r for r in rows if r.get('eq44_reference_n_p')]
     if eq:
@@ -499,6 +501,41 @@ def plot_profiles(plt, results, ref, path):
     axes[0].set_ylabel('height (m)')
     top = float(np.asarray(ref.runs[0]['z'])[ref.mask].max()) * 1.3
     axes[0].set_ylim(0, top)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def plot_lateral(plt, results, ref, path):
+    """eps_s and v_p across the width at each profile height: the reference
+    (mean of its seeds) and each method's first-seed runs."""
+    heights = [lat['height'] for lat in ref.runs[0]['lateral']]
+    fig, axes = plt.subplots(2, len(heights), figsize=(4.5*len(heights), 7),
+                             squeeze=False)
+    x = np.asarray(ref.runs[0]['x'])
+    seed = min_seed(results)
+    for col, h in enumerate(heights):
+        for row, key in enumerate(('eps', 'vp')):
+            ax = axes[row][col]
+            ax.plot(x, ref.lateral[col][key], 'k-', lw=2, label='n_p 1')
+            for m, style in (('none', '--'), ('similarity', '-')):
+                sel = sorted((r for r in results if r['model'] == m
+                              and r['n_p'] > 1 and r['outcome'] == 'ok'
+                              and 'lateral' in r and r.get('seed') == seed),
+                             key=lambda r: r['n_p'])
+                for i, r in enumerate(sel):
+                    ax.plot(x, r['lateral'][col][key], style, lw=1,
+                            color=plt.get_cmap('Reds' if m == 'none'
+                                               else 'Blues')(
+                                0.35 + 0.65*i/max(1, len(sel) - 1)),
+                            label='%s n_p %d' % (NAMES[m].split()[0],
+                                                 r['n_p']))
+            ax.set_title('%s at h = %g m' % ('eps_s' if key == 'eps'
+                                             else 'v_p (m/s)', h), fontsize=9)
+            ax.set_xlabel('x (m)')
+    axes[0][0].legend(fontsize=6, ncol=2)
+    fig.suptitle('Lateral profiles against n_p = 1 (dashed: classic, solid: '
+                 'scaled; darker: larger n_p)')
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
