@@ -126,11 +126,25 @@ def weighted_blocks(t, w, v, t0, t1, blocks=BLOCKS):
     return out
 
 
+def peak_frequency(freqs, spectrum, low=0.25):
+    """The frequency of a spectrum's highest peak above low, refined between
+    the bins by a parabola through the log powers of the peak's bin and its
+    neighbours (a block of 2 s has bins 0.5 Hz apart)."""
+    s = np.where(freqs > low, spectrum, 0.0)
+    k = int(np.argmax(s))
+    if 0 < k < len(s) - 1 and min(s[k - 1], s[k + 1]) > 0:
+        a, b, c = np.log(s[k - 1]), np.log(s[k]), np.log(s[k + 1])
+        shift = 0.5*(a - c)/(a - 2*b + c) if a - 2*b + c < 0 else 0.0
+        return float(freqs[k] + shift*(freqs[1] - freqs[0]))
+    return float(freqs[k])
+
+
 def pressure_statistics(t, p, t0, t1, blocks=BLOCKS, dt=1e-3):
     """The inlet pressure over [t0, t1]: (rms about the mean, dominant
     frequency in Hz, block rms values, block frequencies). Resampled onto a
     uniform dt (adaptive steps); each block's periodogram with a Hann
-    window, the frequency of the mean periodogram's peak above 0.25 Hz."""
+    window; the dominant frequency is the peak of the blocks' mean
+    periodogram above 0.25 Hz (peak_frequency)."""
     grid = np.arange(t0, t1, dt)
     if len(t) < 8 or len(grid) < 8*blocks:
         raise ValueError('too few pressure samples for the statistics')
@@ -143,9 +157,8 @@ def pressure_statistics(t, p, t0, t1, blocks=BLOCKS, dt=1e-3):
         x = x[:n] - x[:n].mean()
         s = np.abs(np.fft.rfft(x*np.hanning(n)))**2
         spectra.append(s)
-        block_f.append(float(freqs[np.argmax(np.where(freqs > 0.25, s, 0))]))
-    mean = np.mean(spectra, axis=0)
-    peak = float(freqs[np.argmax(np.where(freqs > 0.25, mean, 0))])
+        block_f.append(peak_frequency(freqs, s))
+    peak = peak_frequency(freqs, np.mean(spectra, axis=0))
     return (float(np.std(q)), peak,
             [float(np.std(x)) for x in parts], block_f)
 

@@ -106,7 +106,8 @@ def test_pressure_frequency_and_rms_of_a_sine_in_noise():
     t = np.sort(rng.uniform(2, 12, 15000))     # uneven steps, as adaptive
     p = 500 + 40*np.sin(2*math.pi*3.2*t) + rng.normal(0, 10, len(t))
     rms, freq, rms_b, freq_b = rm.pressure_statistics(t, p, 2.0, 12.0)
-    assert freq == pytest.approx(3.2, abs=0.5)
+    assert freq == pytest.approx(3.2, abs=0.1)
+    assert all(abs(f - 3.2) < 0.2 for f in freq_b)
     assert rms == pytest.approx(math.sqrt(40**2/2 + 10**2), rel=0.05)
     assert len(rms_b) == 5 and len(freq_b) == 5
 
