@@ -35,6 +35,9 @@ NAMES = {'none': 'classic (none)', 'similarity': 'scaled (similarity)',
 COLOURS = {'none': 'tab:red', 'similarity': 'tab:blue', 'power': 'tab:green',
            'reference': 'black'}
 BED_EPS = 0.02
+# time-averaged eps_s beyond alphaPacked + this: over-packed (the packing
+# limit the scaled packing must hold at every k)
+PACKED_MARGIN = 0.02
 # Student's t for a two-sided 90% interval, by degrees of freedom
 T90 = {1: 6.314, 2: 2.920, 3: 2.353, 4: 2.132, 5: 2.015, 6: 1.943,
        7: 1.895, 8: 1.860, 9: 1.833}
@@ -156,6 +159,15 @@ def summarize(results):
                 [r['net_flux_rms']/max(r['net_flux_error_rms'], 1e-300)
                  for r in ok]))
             row.update(noise_check(ok))
+            # a run that ran but packed beyond the limit (issue of the
+            # packing treatment, not of the run's end) is named so
+            limit = max(r.get('alpha_packed', 0.6) for r in ok) + PACKED_MARGIN
+            if row['outcome'] == 'ok' and row['max_mean_eps_s'] > limit:
+                row['outcome'] = ('over-packed: time-averaged eps_s up to '
+                                  '%.3f, %.0f%% of the bed cell-time above '
+                                  'alphaPacked' % (
+                                      row['max_mean_eps_s'],
+                                      100*row['share_above_packed']))
     # the paper's Eq. 44 as the earlier sweeps used it: each method's runs
     # (first seed) against its own smallest n_p above 1
     for m in set(r['method'] for r in rows) - {'reference'}:
@@ -217,6 +229,36 @@ def equal_error_costs(rows, floor):
             best[m] = min(within, key=lambda r: r['wall_s_per_sim_s'],
                           default=None)
         out.append((factor, limit, best['none'], best['similarity']))
+    return out
+
+
+def interpolated_cost(runs, error):
+    """The wall time per simulated second at which the runs (one method,
+    sorted by n_p) would reach the axial error, interpolated linearly in the
+    error and in log cost between the two runs whose errors bracket it;
+    None outside their range."""
+    pts = [(r['error_axial'], r['wall_s_per_sim_s']) for r in runs]
+    for (e0, c0), (e1, c1) in zip(pts, pts[1:]):
+        if min(e0, e1) <= error <= max(e0, e1) and e0 != e1:
+            w = (error - e0)/(e1 - e0)
+            return math.exp(math.log(c0) + w*(math.log(c1) - math.log(c0)))
+    return None
+
+
+def cost_at_equal_error(rows):
+    """For each scaled n_p: the classic method's interpolated cost at the
+    same axial error, and the ratio classic/scaled."""
+    def curve(m):
+        return sorted((r for r in rows if r['method'] == m
+                       and r['outcome'] == 'ok'
+                       and r.get('error_axial') is not None),
+                      key=lambda r: r['n_p'])
+    classic = curve('none')
+    out = []
+    for r in curve('similarity'):
+        c = interpolated_cost(classic, r['error_axial'])
+        if c:
+            out.append((r['n_p'], r['error_axial'], r['wall_s_per_sim_s'], c))
     return out
 
 
@@ -399,6 +441,15 @@ def reading(rows, floor):
                    'per simulated s.' % (n_p, c['k'], ec, es, closer, how,
                                           c['wall_s_per_sim_s'],
                                           s['wall_s_per_sim_s']))
+    pairs = cost_at_equal_error(rows)
+    if pairs:
+        out += ['', 'Cost at equal axial error (the classic method\'s cost '
+                'interpolated between its n_p, linear in error and in log '
+                'cost):', '']
+        for n_p, e, cs, cc in pairs:
+            out.append('- scaled n_p %d (error %.4f): %.1f wall s per '
+                       'simulated s; the classic method at that error: %.1f '
+                       '(%.2fx)' % (n_p, e, cs, cc, cc/cs))
     if floor:
         out += ['', 'At equal axial error (the cheapest n_p of each method '
                 'within the error; ratio classic/scaled):', '']
@@ -422,16 +473,22 @@ def plot_chart(plt, rows, path):
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     floor = floor_of(rows)
     for m in ('none', 'similarity'):
-        sel = [r for r in rows if r['method'] == m and r.get('error_axial')
-               is not None]
-        if not sel:
-            continue
+        scored = [r for r in rows if r['method'] == m and r.get('error_axial')
+                  is not None]
+        sel = [r for r in scored if r['outcome'] == 'ok']
+        bad = [r for r in scored if r['outcome'] != 'ok']
+        if bad:
+            ax.plot([r['wall_s_per_sim_s'] for r in bad],
+                    [r['error_axial'] for r in bad], 'x', ms=9,
+                    color=COLOURS[m], label=NAMES[m] + ': over-packed')
         x = [r['wall_s_per_sim_s'] for r in sel]
         y = [r['error_axial'] for r in sel]
         e = [r.get('error_axial_spread') or 0 for r in sel]
-        ax.errorbar(x, y, yerr=e, fmt='o-', color=COLOURS[m], capsize=3,
-                    label=NAMES[m])
-        for xi, yi, r in zip(x, y, sel):
+        if sel:
+            ax.errorbar(x, y, yerr=e, fmt='o-', color=COLOURS[m], capsize=3,
+                        label=NAMES[m])
+        for xi, yi, r in zip(x + [r['wall_s_per_sim_s'] for r in bad],
+                             y + [r['error_axial'] for r in bad], sel + bad):
             ax.annotate('%d' % r['n_p'], (xi, yi), textcoords='offset points',
                         xytext=(4, 4), fontsize=8, color=COLOURS[m])
     if floor:
@@ -442,8 +499,9 @@ def plot_chart(plt, rows, path):
         ax.axvline(ref[0]['wall_s_per_sim_s'], color='k', ls=':', lw=1,
                    label='cost of n_p 1')
     ax.set_xscale('log')
+    ax.set_yscale('log')
     ax.set_xlabel('wall seconds per simulated second (log)')
-    ax.set_ylabel('axial eps_s error against n_p = 1 (rms)')
+    ax.set_ylabel('axial eps_s error against n_p = 1 (rms, log)')
     ax.set_title('Reference bed: error against cost (labels: n_p)')
     ax.legend(fontsize=8)
     fig.tight_layout()
@@ -463,7 +521,7 @@ def plot_errors(plt, rows, path):
     for ax, (key, title) in zip(axes.flat, keys):
         for m in ('none', 'similarity'):
             sel = [r for r in rows if r['method'] == m and r.get(key)
-                   is not None]
+                   is not None and r['outcome'] == 'ok']
             if sel:
                 spread_key = ('error_axial_spread' if key == 'error_axial'
                               else key + '_spread')
@@ -477,7 +535,8 @@ def plot_errors(plt, rows, path):
         ax.set_xlabel('n_p')
         ax.set_title(title, fontsize=9)
     axes.flat[0].legend(fontsize=7)
-    fig.suptitle('Errors against n_p = 1 (bars: seed spread)')
+    fig.suptitle('Errors against n_p = 1 (bars: seed spread; over-packed '
+                 'runs left out)')
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)

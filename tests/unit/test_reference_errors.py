@@ -118,3 +118,28 @@ def test_sweep_tables_take_the_adaptive_step():
     assert sorted(steps, key=sweepreport.step_order) == [None, 5e-4, 1e-3]
     assert [sweepreport.step_text(s) for s in steps] == ['0.0005', 'adaptive',
                                                          '0.001']
+
+
+def test_an_over_packed_run_is_named():
+    refs = [run('none', 1, 1, profile(0.5)), run('none', 1, 2, profile(0.5))]
+    dense = run('similarity', 343, 1, profile(0.6))
+    dense.update(max_mean_eps_s=0.77, share_above_packed=0.17, alpha_packed=0.6)
+    rows, _ = ref.summarize(refs + [dense])
+    row = [x for x in rows if x['method'] == 'similarity'][0]
+    assert row['outcome'].startswith('over-packed: time-averaged eps_s up to 0.770')
+    assert row['error_axial'] == pytest.approx(0.1)
+    assert [x for x in rows if x['method'] == 'reference'][0]['outcome'] == 'ok'
+
+
+def test_cost_at_equal_error_interpolates_the_classic_curve():
+    rows = [dict(method='none', n_p=8, outcome='ok', error_axial=0.01,
+                 wall_s_per_sim_s=64.0),
+            dict(method='none', n_p=27, outcome='ok', error_axial=0.03,
+                 wall_s_per_sim_s=16.0),
+            dict(method='similarity', n_p=27, outcome='ok', error_axial=0.02,
+                 wall_s_per_sim_s=10.0),
+            dict(method='similarity', n_p=64, outcome='ok', error_axial=0.05,
+                 wall_s_per_sim_s=5.0)]
+    pairs = ref.cost_at_equal_error(rows)
+    # halfway in error between 64 and 16 s: sqrt(64 * 16) = 32 s in log cost
+    assert pairs == [(27, 0.02, 10.0, pytest.approx(32.0))]
