@@ -159,8 +159,7 @@ def summarize(results):
                 [r['net_flux_rms']/max(r['net_flux_error_rms'], 1e-300)
                  for r in ok]))
             row.update(noise_check(ok))
-            # a run that ran but packed beyond the limit (issue of the
-            # packing treatment, not of the run's end) is named so
+            # runs that reached their end but packed beyond the limit
             limit = max(r.get('alpha_packed', 0.6) for r in ok) + PACKED_MARGIN
             if row['outcome'] == 'ok' and row['max_mean_eps_s'] > limit:
                 row['outcome'] = ('over-packed: time-averaged eps_s up to '

@@ -25,6 +25,7 @@
 # Needs numpy (Debian's python3). License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
 import os
+import re
 
 import numpy as np
 
@@ -164,10 +165,12 @@ def pressure_statistics(t, p, t0, t1, blocks=BLOCKS, dt=1e-3):
 
 
 def packing_limit(case):
-    """alphaPacked of the case's packing model's particle stress model."""
-    import re
+    """alphaPacked of the particle stress model of the case's packing model
+    (<packingModel>Coeffs of constant/cloudProperties; 0.6 if none)."""
     text = open(os.path.join(case, 'constant', 'cloudProperties')).read()
-    m = re.search(r'alphaPacked\s+([0-9.eE+-]+)\s*;', text)
+    model = re.search(r'\bpackingModel\s+(\w+)\s*;', text)
+    start = text.find(model.group(1) + 'Coeffs') if model else -1
+    m = re.search(r'alphaPacked\s+([0-9.eE+-]+)\s*;', text[max(start, 0):])
     return float(m.group(1)) if m else 0.6
 
 

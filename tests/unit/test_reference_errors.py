@@ -143,3 +143,12 @@ def test_cost_at_equal_error_interpolates_the_classic_curve():
     pairs = ref.cost_at_equal_error(rows)
     # halfway in error between 64 and 16 s: sqrt(64 * 16) = 32 s in log cost
     assert pairs == [(27, 0.02, 10.0, pytest.approx(32.0))]
+
+
+def test_packing_limit_of_the_selected_model(tmp_path):
+    (tmp_path/'constant').mkdir()
+    (tmp_path/'constant'/'cloudProperties').write_text(
+        'subModels { packingModel stressGradient;\n'
+        'explicitCoeffs { particleStressModel { alphaPacked 0.63; } }\n'
+        'stressGradientCoeffs { particleStressModel { alphaPacked 0.58; } } }\n')
+    assert rm.packing_limit(str(tmp_path)) == 0.58
