@@ -25,18 +25,28 @@ from .foamio import read_internal, grid_indices, case_setting, time_dirs
 
 class AxialProfiles:
     """Width-averaged eps_s = 1 - alpha.air per grid row of a structured
-    nx x ny bed case (cell rows from 0/C, written by writeCellCentres)."""
+    nx x ny bed case (cell rows and columns from 0/C, written by
+    writeCellCentres)."""
 
     def __init__(self, case):
         self.case = case
         C = read_internal(os.path.join(case, '0', 'C'))
+        self.n = len(C)
         self.nx = int(case_setting(case, 'nx'))
         self.ny = int(case_setting(case, 'ny'))
-        height = case_setting(case, 'height')
-        _, iy = grid_indices(C, 0, 0, case_setting(case, 'width'), height,
-                             self.nx, self.ny)
-        self.rows = np.array(iy)
-        self.z = (np.arange(self.ny) + 0.5)*height/self.ny
+        self.width = case_setting(case, 'width')
+        self.height = case_setting(case, 'height')
+        ix, iy = grid_indices(C, 0, 0, self.width, self.height, self.nx,
+                              self.ny)
+        self.columns, self.rows = np.array(ix), np.array(iy)
+        self.z = (np.arange(self.ny) + 0.5)*self.height/self.ny
+        self.x = (np.arange(self.nx) + 0.5)*self.width/self.nx
+
+    def row(self, height):
+        """The cells of the grid row at height, ordered across the width."""
+        r = int(min(self.ny - 1, height/self.height*self.ny))
+        cells = np.nonzero(self.rows == r)[0]
+        return cells[np.argsort(self.columns[cells])]
 
     def snapshot(self, t):
         alpha = np.array(read_internal(os.path.join(self.case, t, 'alpha.air'),

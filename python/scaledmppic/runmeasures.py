@@ -29,39 +29,12 @@ import re
 
 import numpy as np
 
-from .foamio import (read_internal, grid_indices, case_setting, time_dirs,
-                     read_dat)
+from .bedstats import AxialProfiles
+from .foamio import read_internal, time_dirs, read_dat
 
 BLOCKS = 5              # time blocks of the window (2 s each over 10 s)
 BED_CELL_EPS = 0.1      # a cell of the bed: time-averaged eps_s above this
 CLOUD = 'kinematicCloud'
-
-
-class Grid:
-    """Rows and columns of a structured nx x ny bed case."""
-
-    def __init__(self, case):
-        C = read_internal(os.path.join(case, '0', 'C'))
-        self.n = len(C)
-        self.nx = int(case_setting(case, 'nx'))
-        self.ny = int(case_setting(case, 'ny'))
-        self.width = case_setting(case, 'width')
-        self.height = case_setting(case, 'height')
-        ix, iy = grid_indices(C, 0, 0, self.width, self.height, self.nx,
-                              self.ny)
-        self.ix, self.iy = np.array(ix), np.array(iy)
-        self.z = (np.arange(self.ny) + 0.5)*self.height/self.ny
-        self.x = (np.arange(self.nx) + 0.5)*self.width/self.nx
-
-    def rows_of(self, values):
-        """Width averages per row of a cell field."""
-        return np.bincount(self.iy, weights=values, minlength=self.ny)/self.nx
-
-    def row(self, height):
-        """The cells of the row at height, ordered across the width."""
-        r = int(min(self.ny - 1, height/self.height*self.ny))
-        cells = np.nonzero(self.iy == r)[0]
-        return cells[np.argsort(self.ix[cells])]
 
 
 def block_bounds(case, t0, t1, blocks=BLOCKS):
@@ -177,7 +150,7 @@ def packing_limit(case):
 def measure(case, t0, t1, heights, blocks=BLOCKS):
     """The reference study's figures of one completed run (a dict of
     lists and floats for result.json)."""
-    g = Grid(case)
+    g = AxialProfiles(case)
     bounds = block_bounds(case, t0, t1, blocks)
     out = dict(blocks=blocks, block_times=[t0] + [float(b) for b in bounds[1:]])
 

@@ -37,7 +37,7 @@ import numpy as np
 from . import bedstats
 from . import deviation as dv
 from . import runmeasures
-from .foamio import (read_internal, grid_indices, case_setting, time_dirs,
+from .foamio import (case_setting, time_dirs,
                     dict_number, read_dat_parts, read_verdict)
 
 from . import ROOT
@@ -414,21 +414,14 @@ def lateral_profiles(case, t0, t1):
     width at profileHeight over [t0, t1], from fieldAverage's means of
     alpha.air, kinematicCloud:alphas and kinematicCloud:alphasU; noise from
     the halves of the window."""
-    C = read_internal(os.path.join(case, '0', 'C'))
-    nx, ny = int(case_setting(case, 'nx')), int(case_setting(case, 'ny'))
-    width, height = case_setting(case, 'width'), case_setting(case, 'height')
-    ix, iy = grid_indices(C, 0, 0, width, height, nx, ny)
-    ix, iy = np.array(ix), np.array(iy)
-    row = int(min(ny - 1, case_setting(case, 'profileHeight')/height*ny))
-    cells = np.nonzero(iy == row)[0]
-    order = cells[np.argsort(ix[cells])]
+    g = bedstats.AxialProfiles(case)
+    order = g.row(case_setting(case, 'profileHeight'))
     means = bedstats.WindowMeans(case, t0, t1)
-    eps = [1 - m[order] for m in means.halves('alpha.air', len(C))]
-    s = [m[order] for m in means.halves('kinematicCloud:alphas', len(C))]
-    su = [m[order, 1] for m in means.halves('kinematicCloud:alphasU', len(C))]
+    eps = [1 - m[order] for m in means.halves('alpha.air', g.n)]
+    s = [m[order] for m in means.halves('kinematicCloud:alphas', g.n)]
+    su = [m[order, 1] for m in means.halves('kinematicCloud:alphasU', g.n)]
     vp = [f/np.maximum(a, 1e-12) for f, a in zip(su, s)]
-    x = (np.arange(nx) + 0.5)*width/nx
-    return dict(x=x.tolist(), lateral_eps=eps[0].tolist(),
+    return dict(x=g.x.tolist(), lateral_eps=eps[0].tolist(),
                 lateral_eps_noise=bedstats.noise([eps[1]], [eps[2]]).tolist(),
                 lateral_vp=vp[0].tolist(),
                 lateral_vp_noise=bedstats.noise([vp[1]], [vp[2]]).tolist())
