@@ -328,8 +328,11 @@ def descendants(pid):
 
 def kill_while_writing(cmd, case, flag, log, delay, timeout=120):
     """Start cmd in its own process group and SIGKILL the group the first
-    time the write flag is set after delay seconds: a time folder is being
-    written. Returns that time's name, or None if the run ended first."""
+    time, after delay seconds, that the write flag is set and its time's
+    folder exists: a time folder is being written (the flag is set from the
+    start of the write time's step; the folder appears when the cloud
+    writes its state or the fields begin). Returns that time's name, or None
+    if the run ended first."""
     with open(os.path.join(case, log), 'w') as f:
         p = subprocess.Popen(cmd, cwd=case, stdout=f, stderr=subprocess.STDOUT,
                              start_new_session=True)
@@ -344,6 +347,9 @@ def kill_while_writing(cmd, case, flag, log, delay, timeout=120):
                     and os.stat(flag).st_mtime >= t0 - 0.01
                 seen = open(flag).read().strip() if fresh else None
             except OSError:
+                seen = None
+            if seen and not os.path.isdir(os.path.join(
+                    os.path.dirname(flag), seen)):
                 seen = None
             if seen:
                 for q in [p.pid] + descendants(p.pid):

@@ -1,7 +1,8 @@
 # -----------------------------------------------------------------------------
 # validation/Allrun end to end on a reduced sweep (bed 1 quick, two n_p, one
-# method, 0.4 s with averages over the last 0.2 s; the stability grid for
-# 0.1 s), into a temporary folder: every chart and table and the report;
+# method, 0.4 s with averages over the last 0.2 s, two seeds at n_p 4000; the
+# stability grid for 0.1 s), into a temporary folder: every chart and table,
+# the seeds' spread and the report;
 # then an interrupted sweep (a run killed hard, then a Ctrl-C) resumes
 # without repeating completed runs; a bad time budget.
 # License: GPL-3.0-or-later (see LICENSE)
@@ -15,13 +16,15 @@ import signal
 import pytest
 
 from scaledmppic import case as fc
+from scaledmppic import sweep
 
 ALLRUN = os.path.join(fc.ROOT, 'validation', 'Allrun')
 # the sweep grid at its own time step (5e-4 s): the stability map then has
 # the variant's (1e-3 s) on the sweep grid as well
 ARGS = ['-bed', '1', '-np', '2000', '4000', '-models', 'similarity',
         '-time', '0.4', '-statsFrom', '0.2', '-sample', '0.05',
-        '-stabilityTime', '0.1', '-deltaT', 'similarity=5e-4']
+        '-stabilityTime', '0.1', '-deltaT', 'similarity=5e-4',
+        '-seeds', '1', '2']
 
 
 def test_reduced_sweep_and_resume(tmp_path):
@@ -41,12 +44,13 @@ def test_reduced_sweep_and_resume(tmp_path):
     assert sorted((r['grid'], float(r['deltaT_s']), int(r['n_p']),
                    r['end_time_s']) for r in rows) == [
         ('28x200', 5e-4, 2000, '0.4'), ('28x200', 5e-4, 4000, '0.4'),
-        ('28x200', 1e-3, 2000, '0.1'), ('28x200', 1e-3, 4000, '0.1'),
+        ('28x200', 5e-4, 4000, '0.4'), ('28x200', 1e-3, 2000, '0.1'), ('28x200', 1e-3, 4000, '0.1'),
         ('56x400', 5e-4, 2000, '0.1'), ('56x400', 5e-4, 4000, '0.1')]
     sweep_rows = [r for r in rows if r['grid'] == '28x200'
                   and r['end_time_s'] == '0.4']
     assert all(r['outcome'] == 'ok' for r in sweep_rows)
-    assert [int(r['parcels']) for r in sweep_rows] == [10720, 5360]
+    assert [(int(r['parcels']), r['seed']) for r in sweep_rows] == [
+        (10720, '1'), (5360, '1'), (5360, '2')]
     # the stability runs, as the full sweep found them: ok on the sweep
     # grid; on the grid refined twice n_p 4000 (phi_1 1.1, a parcel holds
     # more solid than its cell) is stopped by the guard's fill check after
@@ -76,27 +80,52 @@ def test_reduced_sweep_and_resume(tmp_path):
         assert words in report, words
     # the deviation in the report is Eq. 44 of the two runs' profiles
     d = os.path.join(runs, 'bed1-quick-28x200')
-    r1 = json.load(open(os.path.join(d, 'similarity-np2000-dt0.0005',
+    r1 = json.load(open(os.path.join(d, 'similarity-np2000-dt0.0005-seed1',
                                      'result.json')))
-    r2 = json.load(open(os.path.join(d, 'similarity-np4000-dt0.0005',
-                                     'result.json')))
-    inside = [i for i, (a, b) in enumerate(zip(r1['axial'], r2['axial']))
-              if a > 0.02 or b > 0.02]
-    mean = sum(abs(r2['axial'][i] - r1['axial'][i]) for i in inside)/len(inside)
+
+    def pair(seed):
+        r2 = json.load(open(os.path.join(
+            d, 'similarity-np4000-dt0.0005-seed%d' % seed, 'result.json')))
+        inside = [i for i, (a, b) in enumerate(zip(r1['axial'], r2['axial']))
+                  if a > 0.02 or b > 0.02]
+        return sum(abs(r2['axial'][i] - r1['axial'][i])
+                   for i in inside)/len(inside)
     row = [line for line in report.splitlines()
            if line.startswith('| scaled (similarity) | 4000 | 5360 | ok |')]
-    assert len(row) == 1 and row[0].split('|')[6].strip() == '%.4f' % mean
+    assert len(row) == 1 and row[0].split('|')[6].strip() == '%.4f' % pair(1)
+    # the seeds: each seed's deviation from the same reference run, their
+    # mean and standard deviation
+    seeds = list(csv.DictReader(open(os.path.join(out, 'seeds.csv'))))
+    assert [(r['model'], r['n_p'], r['seeds']) for r in seeds] == [
+        ('similarity', '4000', '2')]
+    both = [pair(1), pair(2)]
+    assert abs(float(seeds[0]['deviation']) - sum(both)/2) < 1e-9
+    sd = abs(both[0] - both[1])/2**0.5
+    assert abs(float(seeds[0]['deviation_sd']) - sd) < 1e-9 + 1e-6*sd
+    assert '### Seeds' in report
+    # the runs' small results are kept with the report
+    kept = os.path.join(out, 'runs', 'bed1-quick-28x200')
+    assert sorted(os.listdir(kept)) == sorted(os.listdir(d))
 
-    # interrupted twice: one run lost its result and its times after 0.1 s
-    # (killed hard after writing 0.1 s); continued, it is stopped by a
-    # Ctrl-C at the sweep once it runs past 0.15 s, and ends at its next
-    # written time; the third call completes it. The others are not repeated.
-    cut = os.path.join(d, 'similarity-np4000-dt0.0005')
-    os.remove(os.path.join(cut, 'result.json'))
-    for t in fc.time_dirs(cut):
-        if float(t) > 0.1 + 1e-9:
-            shutil.rmtree(os.path.join(cut, t))
-    done = os.path.join(d, 'similarity-np2000-dt0.0005', 'result.json')
+    # interrupted three times: one run is made again and killed hard (the
+    # sweep and its solver, SIGKILL) once it has written 0.1 s; continued,
+    # it is stopped by a Ctrl-C at the sweep once it runs past 0.15 s, and
+    # ends at its next written time; the fourth call completes it. The
+    # others are not repeated. (A completed run cannot serve: its parcels
+    # are kept at its last time only.)
+    cut = os.path.join(d, 'similarity-np4000-dt0.0005-seed1')
+    shutil.rmtree(cut)
+    os.remove(os.path.join(kept, 'similarity-np4000-dt0.0005-seed1',
+                           'result.json'))
+    rc = fc.signal_when([ALLRUN] + args, str(tmp_path),
+                        str(tmp_path/'log.killed'),
+                        lambda: os.path.isdir(os.path.join(cut, '0.1')),
+                        signal.SIGKILL)
+    assert rc == -signal.SIGKILL
+    for pid in sweep.solver_processes(cut):
+        os.kill(pid, signal.SIGKILL)
+    assert not os.path.exists(os.path.join(cut, 'result.json'))
+    done = os.path.join(d, 'similarity-np2000-dt0.0005-seed1', 'result.json')
     stamp = os.path.getmtime(done)
     solver_log = os.path.join(cut, 'log.scaledMPPICFoam')
     def continued_past_0_15():
@@ -108,7 +137,7 @@ def test_reduced_sweep_and_resume(tmp_path):
     log = open(str(tmp_path/'log.stopped')).read()
     print(log[-2000:])
     assert rc == 130 and 'stopped by signal 2' in log
-    assert '5 done before, 1 to run' in log and 'stopped bed 1' in log
+    assert '6 done before, 1 to run' in log and 'stopped bed 1' in log
     assert not os.path.exists(os.path.join(cut, 'result.json'))
     stopped_at = float(fc.time_dirs(cut)[-1])
     assert 0.15 < stopped_at < 0.4
@@ -117,7 +146,7 @@ def test_reduced_sweep_and_resume(tmp_path):
     _, log = fc.run([ALLRUN] + args, cwd=str(tmp_path), log='log.resume',
                     timeout=900)
     print(log[-2000:])
-    assert '5 done before, 1 to run' in log and '(continued)' in log
+    assert '6 done before, 1 to run' in log and '(continued)' in log
     assert os.path.getmtime(done) == stamp
     part = open(solver_log).read().split('// sweep: continued')[-1]
     first = part[part.index('\nTime = '):].split('\n')[1]
@@ -133,7 +162,7 @@ def test_reduced_sweep_and_resume(tmp_path):
     again = str(tmp_path/'again')
     _, log = fc.run([ALLRUN] + ARGS + ['-runs', runs, '-out', again,
                                        '-reportOnly'], cwd=str(tmp_path))
-    assert '6 done before, 0 to run' in log
+    assert '7 done before, 0 to run' in log
     assert open(os.path.join(again, 'report.md')).read() == \
         open(os.path.join(out, 'report.md')).read()
 
@@ -144,8 +173,10 @@ def test_report_only_runs_nothing(tmp_path):
     rc, log = fc.run([ALLRUN, '-np', '2000', '-models', 'similarity',
                       '-reportOnly', '-runs', runs, '-out',
                       str(tmp_path/'out')], cwd=str(tmp_path))
-    assert '0 done before, 2 to run (-reportOnly: none now)' in log
-    assert '2 run(s) not completed' in log
+    # the sweep run (adaptive step), the stability map's at the variant's
+    # fixed step on the sweep grid and on the grid refined twice
+    assert '0 done before, 3 to run (-reportOnly: none now)' in log
+    assert '3 run(s) not completed' in log
     assert not os.path.exists(runs) and not os.path.exists(tmp_path/'out')
 
 

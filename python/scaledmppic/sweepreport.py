@@ -67,6 +67,81 @@ def cells(grid):
 
 
 
+def first_seeds(runs):
+    """The runs of the smallest seed (or without one): one run per model
+    and n_p, as the deviations compare them."""
+    seeds = [r.get('seed') for r in runs if r.get('seed') is not None]
+    s0 = min(seeds) if seeds else None
+    return [r for r in runs if r.get('seed') in (None, s0)]
+
+
+def seed_rows(runs, devs, models):
+    """For each model and n_p with two or more completed seeds: the
+    deviation (Eq. 44, axial, mean over the bed) of each seed from the
+    method's reference run (its smallest n_p, first seed), their mean,
+    seed-to-seed standard deviation and 90% interval, the pairs' noise
+    floor from the halves of the window, and the seed spread of the axial
+    profile against the runs' own noise estimates (halves, time blocks)."""
+    from .reference import spread, noise_check
+    out = []
+    for m in models:
+        d = devs.get(m)
+        if not d:
+            continue
+        ref = next(r for r in first_seeds(runs) if r['model'] == m
+                   and r['n_p'] == d['reference_n_p'] and r['outcome'] == 'ok')
+        by_np = {}
+        for r in runs:
+            if r['model'] == m and r['outcome'] == 'ok' and 'axial' in r:
+                by_np.setdefault(r['n_p'], []).append(r)
+        for n_p, ok in sorted(by_np.items()):
+            if len(ok) < 2:
+                continue
+            row = dict(model=m, n_p=n_p, seeds=len(ok),
+                       reference_n_p=d['reference_n_p'])
+            if n_p != d['reference_n_p']:
+                pairs = [sweep.method_deviation([ref, r]) for r in ok]
+                devs_ = [p['axial']['per_run'][n_p] for p in pairs]
+                row['deviation'], row['deviation_sd'], row['deviation_90'] = \
+                    spread(devs_)
+                row['pair_floor'] = float(sum(
+                    p['axial']['per_run_floor'][n_p] for p in pairs)/len(pairs))
+            if all('axial_block_error' in r for r in ok):
+                row.update(noise_check(ok))
+            out.append(row)
+    return out
+
+
+SEED_COLUMNS = ['model', 'n_p', 'seeds', 'reference_n_p', 'deviation',
+                'deviation_sd', 'deviation_90', 'pair_floor', 'seed_spread',
+                'halves_noise', 'block_error']
+
+
+def seed_section(rows):
+    def f(x):
+        return '-' if x is None else '%.4f' % x
+    lines = ['### Seeds', '',
+             'Each seed\'s axial deviation (Eq. 44, mean over the bed) from '
+             'its method\'s reference run (smallest n_p, first seed); the '
+             'spread is the seed-to-seed standard deviation, the interval the '
+             '90% interval of the mean; the profile\'s seed spread (rms over '
+             'the bed of the standard deviation across seeds) against the '
+             'runs\' own estimates of the standard error of their mean, from '
+             'the two halves of the window and from 5 time blocks '
+             '(`seeds.csv`).', '',
+             '| method | n_p | seeds | deviation | spread | 90% | pairs\' '
+             'floor | profile seed spread | halves | blocks |',
+             '|---|---|---|---|---|---|---|---|---|---|']
+    for r in rows:
+        lines.append('| %s | %d | %d | %s | %s | %s | %s | %s | %s | %s |' % (
+            NAMES.get(r['model'], r['model']), r['n_p'], r['seeds'],
+            f(r.get('deviation')), f(r.get('deviation_sd')),
+            f(r.get('deviation_90')), f(r.get('pair_floor')),
+            f(r.get('seed_spread')), f(r.get('halves_noise')),
+            f(r.get('block_error'))))
+    return lines + ['']
+
+
 def write(results, out, settings):
     import matplotlib
     matplotlib.use('Agg')
@@ -87,11 +162,11 @@ def write(results, out, settings):
                     'parcels', 'outcome', 'fail_time_s', 'reason',
                     'end_time_s', 'simulated_s', 'steps', 'solver_wall_s',
                     'wall_per_simulated_s', 'cpu_s', 'resumed',
-                    'side_by_side'])
+                    'side_by_side', 'seed'])
         for r in sorted(results, key=lambda r: (r['bed'], cells(r['grid']),
                                                 r['model'],
                                                 step_order(r['delta_t']),
-                                                r['n_p'])):
+                                                r['n_p'], r.get('seed') or 0)):
             w.writerow([r['bed'], r['variant'], r['grid'], r['model'], r['n_p'],
                         step_text(r['delta_t']), r['parcels'], r['outcome'],
                         r['fail_time'], r['reason'],
@@ -100,7 +175,7 @@ def write(results, out, settings):
                         r['wall_per_simulated_s'] and
                         round(r['wall_per_simulated_s'], 2),
                         round(r['cpu_s'], 1), r['resumed'],
-                        r.get('side_by_side', '')])
+                        r.get('side_by_side', ''), r.get('seed', '')])
 
     lines = ['# Validation: n_p sweeps of the bubbling beds', '',
              'Written by `validation/Allrun` on %s from %d runs (%s), %d '
@@ -110,11 +185,19 @@ def write(results, out, settings):
                             settings['variant']),
              '']
     for (bed, variant), grid in sorted(sweep_grid.items()):
-        runs = [r for r in g[(bed, variant, grid)] if r['role'] == 'sweep']
+        seeded = [r for r in g[(bed, variant, grid)] if r['role'] == 'sweep']
+        runs = first_seeds(seeded)
         tag = 'bed%s-%s' % (bed, variant)
         devs = {m: sweep.method_deviation([r for r in runs if r['model'] == m])
                 for m in models}
         lines += section(bed, variant, grid, runs, devs, models, tag)
+        seeds = seed_rows(seeded, devs, models)
+        if seeds:
+            lines += seed_section(seeds)
+            with open(os.path.join(out, 'seeds.csv'), 'w', newline='') as f:
+                w = csv.DictWriter(f, SEED_COLUMNS, extrasaction='ignore')
+                w.writeheader()
+                w.writerows(seeds)
         plot_profiles(plt, runs, models, os.path.join(out, tag + '-profiles.png'),
                       bed, grid)
         plot_deviation(plt, devs, os.path.join(out, tag + '-deviation.png'), bed)

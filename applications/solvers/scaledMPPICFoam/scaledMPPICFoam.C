@@ -34,8 +34,8 @@ Description
     solidsFraction model; a restart keeps the gas fraction of the parcels
     it reads as the old-time value of its first step; a time folder that a
     killed run left half-written is moved aside before the next run reads
-    its times (writeInProgress: the flag must be set before the fields are
-    written, where no function object is called). Run control and
+    its times (writeInProgress: the flag is set from the start of a write
+    time's step, before the cloud writes its uniform/ state there). Run control and
     diagnostics are function objects (libscaledMPPICFunctionObjects:
     divergenceGuard, bedMonitor) under functions in system/controlDict.
     With adjustTimeStep yes the step follows the gas and parcel Courant
@@ -157,6 +157,12 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
+        // Flagged from the step's start: the cloud writes its uniform/
+        // state into a write time's folder while it evolves, before the
+        // fields are written (a run killed then left a folder without
+        // fields, from which a restart failed)
+        writes.start();
+
         gasTransport.correct();
         muc = rhoc*gasTransport.nu();
 
@@ -205,7 +211,6 @@ int main(int argc, char *argv[])
             }
         }
 
-        writes.start();
         if (!writeOrSay(runTime))
         {
             // The flag stays: the next run moves this time aside

@@ -19,10 +19,11 @@ Class
 Description
     Restarts that never read a half-written time folder.
 
-    Before the solver writes a time it leaves a flag file "writeInProgress"
-    (holding the time's name) in the case folder (in each processor* folder
-    of a parallel run); the flag is removed once the time's fields, cloud
-    and function-object output are all written. A run killed in between
+    From the start of a write time's step (the cloud writes its uniform/
+    state into the time's folder while it evolves) the solver leaves a flag
+    file "writeInProgress" (holding the time's name) in the case folder (in
+    each processor* folder of a parallel run); the flag is removed once the
+    time's fields, cloud and function-object output are all written. A run killed in between
     leaves the flag behind. The next run, before it reads any time, moves
     such a time folder aside to "<time>.incomplete" (kept for inspection,
     not a time OpenFOAM reads), in every processor folder alike, so that
@@ -39,8 +40,9 @@ Usage
     while (runTime.run())
     {
         writes.done();          // the last write is complete
-        ...
+        ++runTime;
         writes.start();         // if this is a write time
+        ...
         runTime.write();
     }
     writes.done();
