@@ -98,11 +98,20 @@ def test_reduced_reference_study_and_continue_elsewhere(tmp_path):
     ref = np.mean([r['axial'] for r in refs], axis=0)
     mask = ref > 0.02
     for model in ('none', 'similarity'):
-        run = load('%s-np27-seed1' % model)
-        e = np.sqrt(np.mean((np.array(run['axial']) - ref)[mask]**2))
-        assert abs(float(rows[(model, 27)]['error_axial']) - e) < 1e-5*max(e, 1e-9)
-        h = abs(run['bed_height'] - np.mean([r['bed_height'] for r in refs]))
-        assert abs(float(rows[(model, 27)]['error_height']) - h) < 1e-9 + 1e-5*h
+        # every n_p is seeded: the mean of its seeds' errors, and their
+        # standard deviation
+        runs = [load('%s-np27-seed%d' % (model, s)) for s in (1, 2)]
+        e = [np.sqrt(np.mean((np.array(r['axial']) - ref)[mask]**2))
+             for r in runs]
+        row = rows[(model, 27)]
+        assert row['seeds'] == '2'
+        assert abs(float(row['error_axial']) - np.mean(e)) < 1e-5*max(e)
+        sd = abs(e[0] - e[1])/np.sqrt(2)
+        assert abs(float(row['error_axial_spread']) - sd) < 1e-9 + 1e-5*sd
+        h = np.mean([abs(r['bed_height'] - np.mean([q['bed_height']
+                                                     for q in refs]))
+                     for r in runs])
+        assert abs(float(row['error_height']) - h) < 1e-9 + 1e-5*h
     # the floor: each seed against the other
     f = np.sqrt(np.mean((np.array(refs[0]['axial'])
                          - np.array(refs[1]['axial']))[mask]**2))
@@ -122,5 +131,5 @@ def test_reduced_reference_study_and_continue_elsewhere(tmp_path):
     # a fresh machine: no raw runs, the kept results - nothing runs again
     _, log = fc.run(args + ['-runs', str(tmp_path/'elsewhere')],
                     cwd=str(tmp_path), log='log.continued', timeout=300)
-    assert '4 done before, 0 to run' in log, log[-2000:]
+    assert '6 done before, 0 to run' in log, log[-2000:]
     assert not os.path.exists(str(tmp_path/'elsewhere'/'reference-quick-6x20'))
