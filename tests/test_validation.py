@@ -95,7 +95,8 @@ def test_reduced_sweep_and_resume(tmp_path):
     assert len(row) == 1 and row[0].split('|')[6].strip() == '%.4f' % pair(1)
     # the seeds: each seed's deviation from the same reference run, their
     # mean and standard deviation
-    seeds = list(csv.DictReader(open(os.path.join(out, 'seeds.csv'))))
+    seeds = list(csv.DictReader(open(os.path.join(out,
+                                                  'bed1-quick-seeds.csv'))))
     assert [(r['model'], r['n_p'], r['seeds']) for r in seeds] == [
         ('similarity', '4000', '2')]
     both = [pair(1), pair(2)]

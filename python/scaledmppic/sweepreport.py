@@ -82,7 +82,7 @@ def seed_rows(runs, devs, models):
     seed-to-seed standard deviation and 90% interval, the pairs' noise
     floor from the halves of the window, and the seed spread of the axial
     profile against the runs' own noise estimates (halves, time blocks)."""
-    from .reference import spread, noise_check
+    from .reference import spread, noise_check   # (it imports this module)
     out = []
     for m in models:
         d = devs.get(m)
@@ -117,7 +117,7 @@ SEED_COLUMNS = ['model', 'n_p', 'seeds', 'reference_n_p', 'deviation',
                 'halves_noise', 'block_error']
 
 
-def seed_section(rows):
+def seed_section(rows, tag):
     def f(x):
         return '-' if x is None else '%.4f' % x
     lines = ['### Seeds', '',
@@ -128,7 +128,7 @@ def seed_section(rows):
              'the bed of the standard deviation across seeds) against the '
              'runs\' own estimates of the standard error of their mean, from '
              'the two halves of the window and from 5 time blocks '
-             '(`seeds.csv`).', '',
+             '(`' + tag + '-seeds.csv`).', '',
              '| method | n_p | seeds | deviation | spread | 90% | pairs\' '
              'floor | profile seed spread | halves | blocks |',
              '|---|---|---|---|---|---|---|---|---|---|']
@@ -193,8 +193,9 @@ def write(results, out, settings):
         lines += section(bed, variant, grid, runs, devs, models, tag)
         seeds = seed_rows(seeded, devs, models)
         if seeds:
-            lines += seed_section(seeds)
-            with open(os.path.join(out, 'seeds.csv'), 'w', newline='') as f:
+            lines += seed_section(seeds, tag)
+            with open(os.path.join(out, tag + '-seeds.csv'), 'w',
+                      newline='') as f:
                 w = csv.DictWriter(f, SEED_COLUMNS, extrasaction='ignore')
                 w.writeheader()
                 w.writerows(seeds)
