@@ -6,6 +6,7 @@
 # -----------------------------------------------------------------------------
 import math
 import os
+import re
 
 import pytest
 
@@ -188,3 +189,26 @@ def test_half_cell_parcels_pack_no_more_under_similarity(tmp_path):
               % (model, n_p, n_p**(1/3), res[model][0], res[model][1]))
     for i in (0, 1):
         assert res['similarity'][i] <= res['none'][i] + 0.03
+
+
+@pytest.mark.quick
+def test_no_correction_across_the_depth_of_a_pseudo_2D_bed(tmp_path):
+    """A one-cell-deep bed on 2 cm cells (the grid study's coarsest, 105
+    d_p): the dual averages of a cell's front and back points differ, and
+    before the correction was held to the solved directions it reached 1.6
+    m/s across the 2 mm depth, which carried parcels through the empty
+    front and back patches (the tracking drops them; 1.6% of the mass in
+    four steps). Now no parcel is lost and no correction leaves the
+    plane."""
+    case = fc.make_bed(str(tmp_path/'bed'), nx=7, ny=25, height=0.5,
+                       bed_height=0.25, n_particle=20000, end_time=0.02,
+                       delta_t=1e-3)
+    _, log = fc.run(['scaledMPPICFoam'], cwd=case, log='log.scaledMPPICFoam')
+    assert re.search(r'packingModel\s+stressGradient;',
+                     open(os.path.join(case, CLOUD)).read())
+    lag = os.path.join(case, '0.02', 'lagrangian', 'kinematicCloud')
+    added = int(re.search(r'Added (\d+) new parcels', log).group(1))
+    assert len(fc.read_cloud_field(os.path.join(lag, 'd'))) == added > 100
+    corr = fc.read_cloud_field(os.path.join(lag, 'UCorrect'))
+    assert max(abs(u[0]) for u in corr) > 1e-4      # the bed is corrected
+    assert max(abs(u[2]) for u in corr) == 0.0      # but not across it

@@ -20,6 +20,7 @@ License
 #include "IOmanip.H"
 #include "cloudAverages.H"
 #include "solvedCellSize.H"
+#include "meshTools.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -433,6 +434,15 @@ Foam::PackingModels::StressGradient<CloudType>::velocityCorrection
     // ... and above its continuation point the slope that the step allows
     tauGrad +=
         slope_*excessAverage_[i].interpolateGrad(p.coordinates(), tetIs);
+
+    // Only in the solved directions: on a one-cell-deep (pseudo-2D) mesh
+    // the dual averages of the front and back points differ (a parcel
+    // deposits on the points of its own tetrahedron), and the gradient
+    // across the thin depth gave corrections of up to 1.6 m/s normal to
+    // the plane on 2 cm cells, which carried parcels through the empty
+    // front and back patches, where the tracking drops them
+    const polyMesh& mesh = this->owner().mesh();
+    meshTools::constrainDirection(mesh, mesh.solutionD(), tauGrad);
 
     return -deltaT*tauGrad/(p.rho()*alpha);
 }

@@ -88,6 +88,10 @@ Description
       noise; the fixed 1e-3 s, close to deltaT_hold, held 0.62.)
     With a fixed step the limits are only reported.
 
+    The correction acts in the mesh's solved directions only (a pseudo-2D
+    bed has no motion across its depth; OpenFOAM's explicit model, kept
+    identical to the stock solver, does not constrain it).
+
 Usage
     \verbatim
     subModels
