@@ -23,6 +23,7 @@
 # solver ended otherwise, with the last written time).
 # Needs numpy (Debian's python3). License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
+import concurrent.futures
 import json
 import os
 import re
@@ -70,8 +71,12 @@ class Run:
 
     def __init__(self, runs, bed, variant, nx, ny, model, n_p, end_time,
                  stats_from, sample, delta_t, ranks=1, profiles=True,
-                 suffix='', seed=None, keep=None, heights=None):
+                 suffix='', seed=None, keep=None, heights=None,
+                 prepare=None, tag=''):
         self.bed, self.variant, self.nx, self.ny = bed, variant, nx, ny
+        # prepare(case): a further change of a new case (the grid study's
+        # drag); tag: what it changed, in the run's label
+        self.prepare, self.tag = prepare, tag
         self.model, self.n_p, self.ranks = model, n_p, ranks
         self.seed = seed                 # packedBedDict seed (None: the case's)
         self.heights = heights           # more lateral profiles (m), if any
@@ -93,8 +98,9 @@ class Run:
         self.finished = threading.Event()
 
     def label(self):
-        return 'bed %s %s %s %s n_p %d%s deltaT %s' % (
-            self.bed, self.variant, self.grid, self.model, self.n_p,
+        return 'bed %s %s %s %s%s n_p %d%s deltaT %s' % (
+            self.bed, self.variant, self.grid, self.model,
+            ' ' + self.tag if self.tag else '', self.n_p,
             '' if self.seed is None else ' seed %d' % self.seed,
             'adaptive' if self.delta_t is None else '%g' % self.delta_t)
 
@@ -140,6 +146,8 @@ class Run:
         subprocess.run(['foamDictionary', '-entry', 'adjustTimeStep', '-set',
                         'yes' if self.delta_t is None else 'no', settings],
                        check=True, stdout=subprocess.DEVNULL)
+        if self.prepare:
+            self.prepare(self.case)
 
     def _shell(self, command, log):
         """Run command in the case with bash, appending to log; returns the
@@ -300,17 +308,13 @@ class Run:
         else:
             res.update(outcome='crashed', fail_time=last,
                        reason='exit code %d' % rc)
-        # each run part (a continued run starts one) has its own table
-        parts = [p for p in read_dat_parts(self.case, 'bedMonitor')
-                 if p.get('Time')]
-        res['parcels'] = int(parts[0]['parcels'][0]) if parts else 0
-        # the solver's wall time: the last figure of each part
-        res['wall_s'] = float(sum(p['wallTime'][-1] for p in parts))
+        cost = solver_cost(self.case)
+        res.update(parcels=cost['parcels'], wall_s=cost['wall_s'])
         simulated = (res['fail_time'] if res['outcome'] != 'ok'
                      else self.end_time) or 0.0
         res['wall_per_simulated_s'] = (res['wall_s']/simulated
                                        if simulated > 0 else None)
-        res['steps'] = sum(len(p['Time']) for p in parts)
+        res['steps'] = cost['steps']
         if res['outcome'] == 'ok':
             try:
                 high = dict_number(os.path.join(self.case, 'system',
@@ -368,6 +372,101 @@ class Run:
         out.update(lateral_profiles(self.case, self.stats_from,
                                     self.end_time))
         return out
+
+
+def run_all(todo, jobs, hours=None):
+    """Run the runs todo, jobs at a time, printing each start and end with
+    the time left. hours: the call's budget, after which (as after a
+    Ctrl-C or SIGTERM) no new run starts and the running ones end after
+    their next write (they are continued by the next call); a second Ctrl-C
+    ends them at once. Returns the signals that stopped the call (empty
+    when it ran through or its budget ran out)."""
+    lock = threading.Lock()
+    started = time.time()
+    count = [0]
+    stop = threading.Event()
+    active = []                 # the runs started by this call
+    interrupted = []            # the signal that stopped the sweep
+
+    def stop_all(why):
+        """No new run; the running ones end after their next write."""
+        with lock:
+            if stop.is_set():
+                return
+            stop.set()
+            print('validation: %s: the running runs stop at their next '
+                  'written time; no new run starts' % why, flush=True)
+            for r in active:
+                r.request_stop()
+
+    def on_signal(signum, frame):
+        if stop.is_set() and signum == signal.SIGINT:
+            print('validation: second Ctrl-C: the runs end now (continued '
+                  'from their last written time)', flush=True)
+            for r in active:
+                for pid in solver_processes(r.case):
+                    os.kill(pid, signal.SIGKILL)
+            return
+        interrupted.append(signum)
+        stop_all('stopped by signal %d' % signum)
+
+    signal.signal(signal.SIGINT, on_signal)
+    signal.signal(signal.SIGTERM, on_signal)
+    timer = None
+    if hours is not None:
+        timer = threading.Timer(3600*hours, stop_all,
+                                ('the budget of %g h is spent' % hours,))
+        timer.daemon = True
+        timer.start()
+
+    def one(run):
+        with lock:
+            if stop.is_set():
+                return None
+            active.append(run)
+            print('start %s in %s' % (run.label(), run.case), flush=True)
+        res = run.execute()
+        if res is None:
+            with lock:
+                print('stopped %s at its last written time; continued by the '
+                      'next call' % run.label(), flush=True)
+            return None
+        with lock:
+            count[0] += 1
+            spent = time.time() - started
+            left = spent/count[0]*(len(todo) - count[0])
+            what = res['outcome'] + ('' if res['outcome'] == 'ok' else
+                                     ' at %s s: %s' % (res['fail_time'],
+                                                       res['reason']))
+            print('[%d/%d] %s: %s; %d parcels, solver %.0f s%s; sweep %.0f s,'
+                  ' about %.0f s left'
+                  % (count[0], len(todo), run.label(), what, res['parcels'],
+                     res['wall_s'], ' (continued)' if res['resumed'] else '',
+                     spent, left), flush=True)
+        return res
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        futures = [pool.submit(one, r) for r in todo]
+        # the main thread waits in short steps so that signals reach it
+        while not all(f.done() for f in futures):
+            time.sleep(0.5)
+        for f in futures:
+            f.result()          # an exception of a run ends the sweep here
+    if timer:
+        timer.cancel()
+    return interrupted
+
+
+def solver_cost(case):
+    """What the solver spent, from bedMonitor's tables (each run part, a
+    continued run starts one, has its own): the initial parcels, the wall
+    time (the sum of each part's last figure), the steps and the latest
+    time reached."""
+    parts = [p for p in read_dat_parts(case, 'bedMonitor') if p.get('Time')]
+    return dict(parcels=int(parts[0]['parcels'][0]) if parts else 0,
+                wall_s=float(sum(p['wallTime'][-1] for p in parts)),
+                steps=sum(len(p['Time']) for p in parts),
+                last_time=float(parts[-1]['Time'][-1]) if parts else 0.0)
 
 
 def prune_clouds(case):

@@ -10,7 +10,7 @@ import time
 
 import pytest
 
-from scaledmppic import foamio
+from scaledmppic import foamio, sweep
 from scaledmppic.sweep import Run
 
 HEADER = ('# bedMonitor: the progress of the run\n'
@@ -49,6 +49,13 @@ def test_tables_of_a_continued_run(tmp_path):
     assert joined['Time'] == [0.1, 0.2, 0.3, 0.4]
     assert joined['wallTime'] == [0, 1, 10, 11]
     assert foamio.read_dat(case, 'nothing') == {}
+    # what the solver spent over the three parts: each part's wall time
+    # counts once (its last figure), every step of every part counts
+    cost = sweep.solver_cost(case)
+    assert cost == dict(parcels=100, wall_s=2 + 0 + 11, steps=6,
+                        last_time=0.4)
+    assert sweep.solver_cost(str(tmp_path/'empty')) == dict(
+        parcels=0, wall_s=0.0, steps=0, last_time=0.0)
 
 
 def test_verdict_of_the_last_part(tmp_path):

@@ -1,0 +1,91 @@
+# -----------------------------------------------------------------------------
+# validation/gridStudy end to end on a reduced study (seconds): bed 1 on two
+# coarse grids (4 x 25 and 7 x 50), each with H_d = 1 and the two-phase H_d,
+# 0.3 s with large parcels; the errors against the finest grid recomputed
+# from the kept results; -reportOnly runs nothing; bad arguments.
+# License: GPL-3.0-or-later (see LICENSE)
+# -----------------------------------------------------------------------------
+import csv
+import json
+import math
+import os
+
+import numpy as np
+
+from scaledmppic import case as fc
+
+GRIDSTUDY = os.path.join(fc.ROOT, 'validation', 'gridStudy')
+ARGS = ['-grids', '4x25', '7x50', '-np', '20000', '-time', '0.3',
+        '-statsFrom', '0.05', '-sample', '0.05', '-heights', '0.3', '-jobs',
+        '2']
+
+
+def test_reduced_grid_study(tmp_path):
+    runs, out = str(tmp_path/'runs'), str(tmp_path/'report')
+    args = [GRIDSTUDY] + ARGS + ['-runs', runs, '-out', out]
+    _, log = fc.run(args, cwd=str(tmp_path), log='log.gridStudy', timeout=900)
+    print(log[-3000:])
+    assert 'gridStudy: 4 runs, 0 done, 4 to run' in log
+    rows = list(csv.DictReader(open(os.path.join(out, 'summary.csv'))))
+    assert sorted((r['grid'], r['drag']) for r in rows) == [
+        ('4x25', 'Hd1'), ('4x25', 'HdTwoPhase'), ('7x50', 'Hd1'),
+        ('7x50', 'HdTwoPhase')]
+    assert all(r['outcome'] == 'ok' for r in rows)
+    by = {(r['grid'], r['drag']): r for r in rows}
+    # cells of 0.14/4 m = 184 d_p and 0.02 m = 105 d_p
+    assert abs(float(by[('4x25', 'Hd1')]['cell_over_dp']) - 0.035/0.00019) \
+        < 1e-6
+    # the reference (the finest grid, H_d 1) has no error; the others have
+    assert by[('7x50', 'Hd1')]['error_axial'] == ''
+    for key in (('4x25', 'Hd1'), ('4x25', 'HdTwoPhase'),
+                ('7x50', 'HdTwoPhase')):
+        assert float(by[key]['error_axial']) >= 0
+        assert float(by[key]['error_axial_noise']) > 0
+    # the drag of each run as asked: what the solver selected
+    for drag, words in (('Hd1', 'Selecting HdModel constant'),
+                        ('HdTwoPhase', 'Selecting HdModel table')):
+        text = open(os.path.join(runs, 'bed1-quick-4x25', 'similarity-np20000-'
+                                 + drag, 'log.scaledMPPICFoam')).read()
+        assert words in text, drag
+
+    # the axial error of 4 x 25 against 7 x 50, recomputed: 50 rows onto
+    # 25 are pairs; the window means of the blocks; bed rows of the
+    # reference only
+    kept = os.path.join(out, 'runs')
+    ref = json.load(open(os.path.join(kept, 'bed1-quick-7x50',
+                                      'similarity-np20000-Hd1',
+                                      'result.json')))
+    me = json.load(open(os.path.join(kept, 'bed1-quick-4x25',
+                                     'similarity-np20000-Hd1',
+                                     'result.json')))
+    ref_axial = np.mean(ref['axial_blocks'], axis=0).reshape(25, 2).mean(1)
+    mine = np.mean(me['axial_blocks'], axis=0)
+    bed = ref_axial > 0.02
+    assert bed.sum() >= 5
+    want = math.sqrt(np.mean((mine - ref_axial)[bed]**2))
+    assert abs(float(by[('4x25', 'Hd1')]['error_axial']) - want) < 1e-9
+    assert abs(float(by[('4x25', 'Hd1')]['bed_height'])
+               - me['bed_height']) < 1e-9
+    report = open(os.path.join(out, 'report.md')).read()
+    assert '# Grid study' in report and '## The rule' in report
+    assert '| 4x25 | 184 |' in report
+    with open(os.path.join(out, 'grid.png'), 'rb') as f:
+        assert f.read(8) == b'\x89PNG\r\n\x1a\n'
+
+    # nothing is run again; the report is the same
+    summary = open(os.path.join(out, 'summary.csv')).read()
+    _, log = fc.run(args + ['-reportOnly'], cwd=str(tmp_path))
+    assert 'gridStudy: 4 runs, 4 done, 0 to run' in log
+    assert open(os.path.join(out, 'summary.csv')).read() == summary
+
+
+def test_bad_arguments(tmp_path):
+    for extra, words in ((['-grids', '28by200', '7x50'], 'grid 28by200'),
+                         (['-grids', '7x50'], 'at least two grids'),
+                         (['-drags', 'HdTwoPhase'], 'Hd1 is needed'),
+                         (['-drags', 'Hd1', 'Hd2'], '-drags Hd2: not one of'),
+                         (['-bed', '2'], '-grids: give the grids of bed 2')):
+        rc, log = fc.run([GRIDSTUDY] + extra + ['-reportOnly', '-out',
+                                                str(tmp_path/'r')],
+                         cwd=str(tmp_path), check=False)
+        assert rc != 0 and words in log, (extra, log)
