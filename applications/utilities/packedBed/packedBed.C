@@ -52,7 +52,7 @@ Usage
     alphaS          0.55;               // solids volume fraction
     seed            1;
     loadField       parcelLoad;         // optional: cell weights, and
-    parcelCost      0.5;                // a parcel's work against a cell's
+    parcelCost      1;                  // a parcel's work against a cell's
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
