@@ -13,6 +13,7 @@ import os
 import numpy as np
 
 from scaledmppic import case as fc
+from scaledmppic.runmeasures import core_annulus
 
 GRIDSTUDY = os.path.join(fc.ROOT, 'validation', 'gridStudy')
 ARGS = ['-grids', '4x25', '7x50', '-np', '20000', '-time', '0.3',
@@ -66,8 +67,16 @@ def test_reduced_grid_study(tmp_path):
     assert abs(float(by[('4x25', 'Hd1')]['error_axial']) - want) < 1e-9
     assert abs(float(by[('4x25', 'Hd1')]['bed_height'])
                - me['bed_height']) < 1e-9
+    # the core-annulus test per run (runmeasures.core_annulus, tested in
+    # tests/test_fullgrid.py): the heights where the pattern holds
+    want = ' '.join('%g' % L['height'] for L in me['lateral']
+                    if core_annulus(L['vp'], L['vp_error'])['pattern'])
+    assert by[('4x25', 'Hd1')]['core_annulus_heights'] == want
     report = open(os.path.join(out, 'report.md')).read()
     assert '# Grid study' in report and '## The rule' in report
+    assert 'core-annulus: core v_p, walls v_p' in report
+    assert '0.3 m: %+.3f' % core_annulus(me['lateral'][0]['vp'], me[
+        'lateral'][0]['vp_error'])['core_vp'] in report
     assert '| 4x25 | 184 |' in report
     with open(os.path.join(out, 'grid.png'), 'rb') as f:
         assert f.read(8) == b'\x89PNG\r\n\x1a\n'

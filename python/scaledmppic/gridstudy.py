@@ -43,7 +43,7 @@ SUMMARY = ['grid', 'cell_m', 'cell_over_dp', 'cell_over_bubble', 'drag',
            'error_height', 'error_height_noise', 'pressure_frequency',
            'error_pressure_frequency', 'error_pressure_frequency_noise',
            'pressure_rms', 'error_pressure_rms', 'bubble_diameter_median',
-           'wall_s_per_sim_s', 'outcome']
+           'core_annulus_heights', 'wall_s_per_sim_s', 'outcome']
 
 
 def set_drag(case, drag):

@@ -33,6 +33,9 @@ from .bedstats import AxialProfiles
 from .foamio import read_internal, time_dirs, read_dat
 
 BLOCKS = 5              # time blocks of the window (2 s each over 10 s)
+# the core-annulus test: the outer columns, this share of the width next
+# to each wall; the core, the central half
+WALL_SHARE, CORE_SHARE = 0.25, 0.5
 BED_CELL_EPS = 0.1      # a cell of the bed: time-averaged eps_s above this
 CLOUD = 'kinematicCloud'
 
@@ -226,3 +229,24 @@ def measure(case, t0, t1, heights, blocks=BLOCKS):
     out['max_snapshot_eps_s'] = peak
     out['snapshots'] = len(snaps)
     return out
+
+
+def core_annulus(vp, err):
+    """Upward v_p in the core and downward in the outer columns, each
+    beyond twice its block error: (verdict, core mean and error, wall mean
+    and error), means over the columns, errors combined in quadrature. The
+    columns (equal, in order across the width) by the fraction of the width
+    at their centres, (i + 1/2)/n: the core from 1/4 to 3/4 inclusive, the
+    walls' columns outside it."""
+    vp, err = np.asarray(vp), np.asarray(err)
+    f = (np.arange(len(vp)) + 0.5)/len(vp)
+    core = (f >= 0.5 - CORE_SHARE/2) & (f <= 0.5 + CORE_SHARE/2)
+    wall = (f < WALL_SHARE) | (f > 1 - WALL_SHARE)
+
+    def mean_err(sel):
+        return (float(vp[sel].mean()),
+                float(np.sqrt(np.sum(err[sel]**2))/sel.sum()))
+    (vc, ec), (vw, ew) = mean_err(core), mean_err(wall)
+    return dict(core_vp=vc, core_vp_error=ec, wall_vp=vw, wall_vp_error=ew,
+                core_up=vc > 2*ec, walls_down=vw < -2*ew,
+                pattern=bool(vc > 2*ec and vw < -2*ew))
