@@ -28,6 +28,7 @@ import re
 
 import numpy as np
 
+from .reference import rms
 from .runmeasures import standard_error
 
 BED_EPS = 0.02          # a row of the bed: reference eps_s above this
@@ -83,11 +84,6 @@ def overlap_weights(n_from, n_to):
         w[i] = np.clip(np.minimum(a[1:], hi) - np.maximum(a[:-1], lo), 0,
                        None)/(hi - lo)
     return w
-
-
-def rms(x):
-    x = np.asarray(x, dtype=float)
-    return float(np.sqrt(np.mean(x**2))) if x.size else float('nan')
 
 
 def combined(a, b):
