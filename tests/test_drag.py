@@ -3,6 +3,7 @@
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
 import os
+import re
 import shutil
 
 import pytest
@@ -212,3 +213,36 @@ def test_bad_Hd_input_is_a_clear_error(bed, hd, expect):
     assert 'HdModel' in err or 'EMMSBubbling' in err
     for w in expect:
         assert w in err, w
+
+
+@pytest.mark.parametrize('nx,ny,hd,verdict', [
+    (28, 80, 'type constant; value 1;', 'fits the grid'),
+    (28, 80, '#include "HdTwoPhase"', 'WARNING: does not fit the grid'),
+    (28, 80, 'type constant; value 0.5;', 'WARNING: does not fit the grid'),
+    (4, 12, 'type constant; value 1;', 'not measured'),
+], ids=['fine-Hd1', 'fine-twoPhase', 'fine-Hd0.5', 'coarse-Hd1'])
+@pytest.mark.quick
+def test_startup_says_whether_the_drag_fits_the_grid(tmp_path, nx, ny, hd,
+                                                     verdict):
+    """The drag's start-up line (HdGridFit): cells of 5 mm are 26 d_p,
+    inside the grid study's 10.5-105 d_p, where H_d = 1 fits and a sub-grid
+    H_d does not; cells of 33 mm are 175 d_p, beyond what was measured."""
+    case = fc.make_bed(str(tmp_path/'bed'), nx=nx, ny=ny, end_time=6e-4,
+                       cloud={'subModels/scalingModel': 'none'})
+    fc.set_drag(case, fc.emms_drag(hd))
+    _, log = fc.run(['scaledMPPICFoam'], cwd=case, log='log.scaledMPPICFoam',
+                    timeout=300)
+    lines = [i for i, l in enumerate(log.splitlines())
+             if l.startswith('EMMSBubbling drag on this grid')]
+    assert len(lines) == 1, 'the line is written once'
+    head, body = log.splitlines()[lines[0]:lines[0] + 2]
+    print(head + '\n' + body)
+    cell = min(0.14/nx, 0.4/ny)     # the cell's smaller extent (0.4 m high)
+    m = re.search(r'cells up to ([0-9.eE+-]+) m = ([0-9.eE+-]+) d_p', head)
+    assert abs(float(m.group(1)) - cell) < 1e-3*cell
+    assert abs(float(m.group(2)) - cell/D_P) < 1e-3*cell/D_P
+    assert ('H_d = 1' in head) == ('value 1;' in hd)
+    assert verdict in body
+    # one verdict only
+    assert sum(v in body for v in ('    fits the grid', 'does not fit',
+                                   'not measured')) == 1, body

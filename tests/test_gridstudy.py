@@ -87,13 +87,35 @@ def test_reduced_grid_study(tmp_path):
     assert 'gridStudy: 4 runs, 4 done, 0 to run' in log
     assert open(os.path.join(out, 'summary.csv')).read() == summary
 
+    # the reference taken from a result file (as validation/fullGrid's):
+    # the finest run is not made, the errors are the same
+    ref_file = os.path.join(kept, 'bed1-quick-7x50', 'similarity-np20000-Hd1',
+                            'result.json')
+    _, log = fc.run(args + ['-reportOnly', '-reference', ref_file],
+                    cwd=str(tmp_path))
+    assert 'gridStudy: the reference (7x50 H_d 1) from' in log
+    assert 'gridStudy: 3 runs, 3 done, 0 to run' in log
+    rows2 = {(r['grid'], r['drag']): r for r in csv.DictReader(
+        open(os.path.join(out, 'summary.csv')))}
+    for key in by:
+        for col in ('error_axial', 'error_axial_noise', 'bed_height'):
+            assert rows2[key][col] == by[key][col], (key, col)
+    assert 'The reference is the run of `validation/fullGrid`' in open(
+        os.path.join(out, 'report.md')).read()
+
 
 def test_bad_arguments(tmp_path):
     for extra, words in ((['-grids', '28by200', '7x50'], 'grid 28by200'),
                          (['-grids', '7x50'], 'at least two grids'),
                          (['-drags', 'HdTwoPhase'], 'Hd1 is needed'),
                          (['-drags', 'Hd1', 'Hd2'], '-drags Hd2: not one of'),
-                         (['-bed', '2'], '-grids: give the grids of bed 2')):
+                         (['-bed', '2'], '-grids: give the grids of bed 2'),
+                         (['-jobs', '0'], '-jobs needs a positive whole'),
+                         (['-hours', '0'], '-hours needs a positive number'),
+                         (['-grids', '4x25', '7x50', '-reference', os.path.join(
+                             fc.ROOT, 'validation', 'report', 'fullgrid-bed1',
+                             'result.json')],
+                          'grid 70x500 (the study: 7x50)')):
         rc, log = fc.run([GRIDSTUDY] + extra + ['-reportOnly', '-out',
                                                 str(tmp_path/'r')],
                          cwd=str(tmp_path), check=False)

@@ -149,3 +149,47 @@ def drag_rule(rows):
             break
         threshold = c
     return threshold, verdicts
+
+
+# what a validation/fullGrid result must share with the study to stand in
+# for its finest run with H_d = 1 (result.json keys: the study's values)
+REFERENCE_MATCH = ('bed', 'model', 'n_p', 'grid', 'end_time', 'stats_from')
+
+
+def fullgrid_reference(path, want):
+    """A validation/fullGrid result.json (path) as the study's reference
+    run: (result in the study's form, None) if it is complete and matches
+    want (a dict of REFERENCE_MATCH values), else (None, why not). Its cost
+    is of its own ranks (result 'ranks'); its bubble size is bubblingCheck's
+    over its averaging window."""
+    import json
+    try:
+        res = json.load(open(path))
+    except (OSError, ValueError) as e:
+        return None, '%s: %s' % (path, e)
+    differ = ['%s %s (the study: %s)' % (k, res.get(k), want[k])
+              for k in REFERENCE_MATCH
+              if not _same(res.get(k), want[k])]
+    if differ:
+        return None, '%s: %s' % (path, ', '.join(differ))
+    if res.get('outcome') != 'ok' or 'axial_blocks' not in res:
+        return None, '%s: not a completed run (outcome %s)' % (
+            path, res.get('outcome'))
+    out = dict(res)
+    out['wall_per_simulated_s'] = res.get('cost', {}).get(
+        'wall_per_simulated_s')
+    bubbles = res.get('bubbling')
+    if isinstance(bubbles, dict):
+        out['bubble_diameter_median'] = bubbles.get('bubble_diameter_median')
+        out['bubbling'] = bubbles.get('bubbling')
+    out['source'] = path
+    return out, None
+
+
+def _same(a, b):
+    if isinstance(b, float) or isinstance(a, float):
+        try:
+            return abs(float(a) - float(b)) <= 1e-9*max(1.0, abs(float(b)))
+        except (TypeError, ValueError):
+            return False
+    return str(a) == str(b)

@@ -272,12 +272,12 @@ class Run:
         # what this run shared the machine with (the call that ended it)
         res['side_by_side'] = self.side_by_side
         res['cores'] = os.cpu_count()
-        self._save(res)
+        self.save(res)
         if self.kept_file:
             prune_clouds(self.case)
         return res
 
-    def _save(self, res):
+    def save(self, res):
         """result.json in the run folder and, if kept, with the report."""
         res['seed'] = self.seed
         for path in (self.result_file, self.kept_file):
@@ -351,7 +351,7 @@ class Run:
         res = self.measure(rc)
         for key in ('elapsed_s', 'cpu_s', 'resumed', 'side_by_side', 'cores'):
             res[key] = old.get(key)
-        self._save(res)
+        self.save(res)
         return True
 
     def snapshots(self):
@@ -372,6 +372,16 @@ class Run:
         out.update(lateral_profiles(self.case, self.stats_from,
                                     self.end_time))
         return out
+
+
+def budget_error(jobs, hours):
+    """What is wrong with a call's -jobs and -hours (a sentence for
+    argparse's error), or None."""
+    if jobs < 1:
+        return '-jobs needs a positive whole number (runs side by side)'
+    if hours is not None and not hours > 0:
+        return '-hours needs a positive number of hours (e.g. 2 or 0.5)'
+    return None
 
 
 def run_all(todo, jobs, hours=None):

@@ -5,6 +5,7 @@
 # Synthetic numbers; no OpenFOAM needed.
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
+import json
 import math
 import os
 
@@ -113,3 +114,30 @@ def test_set_drag_edits_the_HdModel(tmp_path):
     with pytest.raises(ValueError, match='grid 28by200'):
         gridstudy.parse_grid('28by200')
     assert gridstudy.parse_grid('70x500') == (70, 500)
+
+
+def test_a_fullgrid_result_as_the_reference(tmp_path):
+    """validation/fullGrid's result.json stands in for the finest run with
+    H_d 1 only when bed, model, n_p, grid, end time and window match."""
+    want = dict(bed='1', model='similarity', n_p=400, grid='70x500',
+                end_time=10.0, stats_from=3.0)
+    res = dict(want, outcome='ok', axial_blocks=[[0.5, 0.4]], ranks=2,
+               cost=dict(wall_per_simulated_s=333.0),
+               bubbling=dict(bubble_diameter_median=0.01, bubbling=False))
+    path = tmp_path/'result.json'
+    path.write_text(json.dumps(res))
+    ref, why = gridstudy.fullgrid_reference(str(path), want)
+    assert why is None
+    assert ref['wall_per_simulated_s'] == 333.0
+    assert ref['bubble_diameter_median'] == 0.01
+    assert ref['axial_blocks'] == [[0.5, 0.4]]
+    for key, other in (('n_p', 1000), ('grid', '56x400'), ('end_time', 25.0),
+                       ('stats_from', 10.0), ('model', 'none')):
+        ref, why = gridstudy.fullgrid_reference(str(path), dict(want, **{
+            key: other}))
+        assert ref is None and key in why and str(other) in why, why
+    path.write_text(json.dumps(dict(res, outcome='diverged')))
+    ref, why = gridstudy.fullgrid_reference(str(path), want)
+    assert ref is None and 'diverged' in why
+    ref, why = gridstudy.fullgrid_reference(str(tmp_path/'none.json'), want)
+    assert ref is None and 'none.json' in why

@@ -47,4 +47,15 @@ Foam::scalar Foam::smallestSolvedCellSize(const polyMesh& mesh)
 }
 
 
+Foam::scalar Foam::largestSolvedCellSize(const polyMesh& mesh)
+{
+    scalar size = 0;
+    for (label celli = 0; celli < mesh.nCells(); ++celli)
+    {
+        size = max(size, solvedCellSize(mesh, celli));
+    }
+    return returnReduce(size, maxOp<scalar>());
+}
+
+
 // ************************************************************************* //

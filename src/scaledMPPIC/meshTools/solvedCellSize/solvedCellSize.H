@@ -22,6 +22,7 @@ Description
 Usage
     \verbatim
     const scalar h = smallestSolvedCellSize(mesh);      // all processors
+    const scalar H = largestSolvedCellSize(mesh);       // all processors
     const scalar hi = solvedCellSize(mesh, celli);
     \endverbatim
 
@@ -45,6 +46,9 @@ scalar solvedCellSize(const polyMesh& mesh, const label celli);
 
 //- The smallest solvedCellSize of the mesh, over all processors
 scalar smallestSolvedCellSize(const polyMesh& mesh);
+
+//- The largest solvedCellSize of the mesh, over all processors
+scalar largestSolvedCellSize(const polyMesh& mesh);
 
 } // End namespace Foam
 

@@ -17,6 +17,8 @@ License
 
 #include "EMMSBubblingDragForce.H"
 #include "volFields.H"
+#include "HdGridFit.H"
+#include "solvedCellSize.H"
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -54,7 +56,8 @@ Foam::EMMSBubblingDragForce<CloudType>::EMMSBubblingDragForce
     ParticleForce<CloudType>(owner, mesh, dict, typeName, true),
     alphac_(lookupAlphac(mesh, this->coeffs())),
     n_(this->coeffs().template getOrDefault<scalar>("WenYuExponent", 2.7)),
-    Hd_(nullptr)
+    Hd_(nullptr),
+    gridReported_(false)
 {
     if (!std::isfinite(n_) || n_ < 0)
     {
@@ -78,7 +81,8 @@ Foam::EMMSBubblingDragForce<CloudType>::EMMSBubblingDragForce
     ParticleForce<CloudType>(df),
     alphac_(df.alphac_),
     n_(df.n_),
-    Hd_(df.Hd_->clone())
+    Hd_(df.Hd_->clone()),
+    gridReported_(df.gridReported_)
 {}
 
 
@@ -104,6 +108,36 @@ Foam::scalar Foam::EMMSBubblingDragForce<CloudType>::homogeneousSp
 
     // Wen-Yu
     return V*0.75*CdRe(alphac*Re)*muc*pow(alphac, -n_)/(alphac*sqr(d));
+}
+
+
+template<class CloudType>
+void Foam::EMMSBubblingDragForce<CloudType>::cacheFields(const bool store)
+{
+    ParticleForce<CloudType>::cacheFields(store);
+
+    const CloudType& cloud = this->owner();
+    if
+    (
+        !store
+     || gridReported_
+     || returnReduce(cloud.size(), sumOp<label>()) == 0
+    )
+    {
+        return;
+    }
+    scalar dMin = GREAT, dMax = 0;
+    for (const auto& p : cloud)
+    {
+        dMin = min(dMin, p.d());
+        dMax = max(dMax, p.d());
+    }
+    reduce(dMin, minOp<scalar>());
+    reduce(dMax, maxOp<scalar>());
+
+    const HdGridFit fit(*Hd_, largestSolvedCellSize(this->mesh()), dMin, dMax);
+    Info<< fit.report().c_str() << nl << endl;
+    gridReported_ = true;
 }
 
 

@@ -43,6 +43,10 @@ Description
     use the form above. The diameter is the sample particle's d_p, never
     the parcel's k d_p (Eq. 40): the drag coefficient is not scaled.
 
+    On the first step with parcels the drag writes whether its H_d fits
+    the grid, by the rule of our grid study (HdGridFit): H_d = 1 on cells
+    of up to 105 d_p.
+
 Usage
     \verbatim
     particleForces
@@ -93,6 +97,9 @@ class EMMSBubblingDragForce
 
         //- The heterogeneity index
         autoPtr<HdModel> Hd_;
+
+        //- Whether the H_d/grid verdict has been written
+        bool gridReported_;
 
 
     // Private Member Functions
@@ -164,6 +171,9 @@ public:
         {
             return *Hd_;
         }
+
+        //- On the first step with parcels: whether H_d fits the grid
+        virtual void cacheFields(const bool store);
 
         //- The implicit drag of one particle: homogeneousSp times H_d
         virtual forceSuSp calcCoupled
