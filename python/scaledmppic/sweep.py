@@ -374,6 +374,28 @@ class Run:
         return out
 
 
+def add_bubbles(run):
+    """A completed run's result with validation/bubblingCheck's verdict and
+    median bubble diameter, measured once, while the run's folder is there,
+    and saved into the result (bubbling None: the check gave no figures)."""
+    res = run.result()
+    res.pop('role', None)
+    if res.get('bubbling') is not None or not os.path.isdir(run.case):
+        return res
+    out = os.path.join(run.case, 'bubbling.json')
+    subprocess.run([os.path.join(ROOT, 'validation', 'bubblingCheck'),
+                    '-case', run.case, '-json', out],
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    if os.path.exists(out):
+        b = json.load(open(out))
+        res['bubbling'] = bool(b.get('bubbling'))
+        res['bubble_diameter_median'] = b.get('bubble_diameter_median')
+    else:
+        res['bubbling'] = None          # too few snapshots to say
+    run.save(res)
+    return res
+
+
 def budget_error(jobs, hours):
     """What is wrong with a call's -jobs and -hours (a sentence for
     argparse's error), or None."""
