@@ -389,13 +389,17 @@ def test_killed_run_restarts_to_the_uninterrupted_result(tmp_path, ranks):
     # Kill when the flag is seen; whether the kill landed before the write
     # ended is what the flag says afterwards (on a loaded machine the solver
     # may finish the write first: then there is nothing to move aside)
-    cut = []
+    cut, begun1 = [], []
     for k in range(6):
         t = kill_while_writing(solver, killed, flag, 'log.run%d' % k,
                                delay=rng.uniform(0.2, 0.6))
         if t is None:
             break
         cut.append(t if os.path.exists(flag) else None)
+        # a kill can land before rank 1 has begun the time's folder: then
+        # it has nothing to move aside
+        if cut[-1] and ranks > 1:
+            begun1.append(os.path.isdir(os.path.join(killed, 'processor1', t)))
         print('run %d killed %s time %s' % (k, 'while writing' if cut[-1]
                                            else 'just after writing', t))
         if len([c for c in cut if c]) == 2:
@@ -420,7 +424,7 @@ def test_killed_run_restarts_to_the_uninterrupted_result(tmp_path, ranks):
     assert not os.path.exists(flag)
     if ranks > 1:
         assert len([d for d in os.listdir(os.path.join(killed, 'processor1'))
-                    if '.incomplete' in d]) == n_cut
+                    if '.incomplete' in d]) == sum(begun1)
         for c in (ref, killed):
             fc.run(['reconstructPar', '-latestTime'], cwd=c,
                    log='log.reconstructPar')
