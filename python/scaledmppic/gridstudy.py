@@ -64,6 +64,17 @@ def set_drag(case, drag):
         f.write(text[:m.start()] + block + text[m.end():])
 
 
+def particle_diameter(case):
+    """d_p of the initial bed's injection (constant/cloudProperties: its
+    fixedValue size distribution; ValueError naming the file without it)."""
+    path = os.path.join(case, 'constant', 'cloudProperties')
+    m = re.search(r'fixedValueDistribution\s*\{\s*value\s+([-+0-9.eE]+)\s*;',
+                  open(path).read())
+    if not m:
+        raise ValueError('%s: no fixedValueDistribution value (d_p)' % path)
+    return float(m.group(1))
+
+
 def parse_grid(token):
     """'28x200' -> (28, 200) (ValueError naming the token otherwise)."""
     m = re.fullmatch(r'(\d+)x(\d+)', token)
