@@ -44,7 +44,8 @@ Foam::AveragingMethods::CachedDual<Type>::CachedDual
 (
     const IOobject& io,
     const dictionary& dict,
-    const fvMesh& mesh
+    const fvMesh& mesh,
+    const bool announce
 )
 :
     AveragingMethod<Type>(io, dict, mesh, sizing(mesh)),
@@ -53,7 +54,7 @@ Foam::AveragingMethods::CachedDual<Type>::CachedDual
     dataCell_(FieldField<Field, Type>::operator[](0)),
     dataDual_(FieldField<Field, Type>::operator[](1))
 {
-    if (!cachedDualAnnounced)
+    if (announce && !cachedDualAnnounced)
     {
         cachedDualAnnounced = true;
         Info<< "Averaging method dualCached: OpenFOAM's dual averaging with"

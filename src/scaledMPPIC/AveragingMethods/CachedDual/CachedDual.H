@@ -71,9 +71,9 @@ public:
         typedef typename AveragingMethod<Type>::TypeGrad TypeGrad;
 
 
-private:
+protected:
 
-    // Private data
+    // Protected data (the points-only kernel, PointDual, derives)
 
         //- Volumes of the cells
         const Field<scalar>& volumeCell_;
@@ -88,13 +88,22 @@ private:
         Field<Type>& dataDual_;
 
 
-    // Private Member Functions
+    // Protected Member Functions
 
         //- The sizes of the two data fields
         static labelList sizing(const fvMesh& mesh);
 
         //- Sum the point data across processors
         void syncDualData();
+
+        //- Construct; announce: say in the log that dualCached is in use
+        CachedDual
+        (
+            const IOobject& io,
+            const dictionary& dict,
+            const fvMesh& mesh,
+            const bool announce
+        );
 
 
 public:
@@ -111,7 +120,10 @@ public:
             const IOobject& io,
             const dictionary& dict,
             const fvMesh& mesh
-        );
+        )
+        :
+            CachedDual(io, dict, mesh, true)
+        {}
 
         //- Construct copy
         CachedDual(const CachedDual<Type>& am);
