@@ -17,9 +17,6 @@ CLOUD = 'constant/cloudProperties'
 # HarrisCrighton of the tutorials (paper Eq. 26), and the tutorials' step
 PSOLID, BETA, ALPHA_PACKED = 10.0, 2.0, 0.6
 COURANT = 0.25
-# the depositions: (averagingMethod, solidsFraction)
-KERNELS = {'dual': ('dualCached', 'dual'),
-           'dualPoints': ('dualPoints', 'dualPoints')}
 
 
 def tau(eps):
@@ -73,9 +70,8 @@ def settled_state(case, t, nx, ny):
     return eps, centroid
 
 
-@pytest.mark.parametrize('k, kernel', [(1, 'dual'), (10, 'dual'), (20, 'dual'),
-                                       (1, 'dualPoints'), (20, 'dualPoints')])
-def test_settled_column_holds_the_packing_limit(tmp_path, k, kernel):
+@pytest.mark.parametrize('k', [1, 10, 20])
+def test_settled_column_holds_the_packing_limit(tmp_path, k):
     """A column of 2 cm (static) settles onto a closed bottom without gas
     flow, at k = 1, 10 and 20 (n_p 1, 1000, 8000) with the same parcels
     (k d_p = 1 mm, so the runs differ only in 1/k), at the step that holds
@@ -90,22 +86,19 @@ def test_settled_column_holds_the_packing_limit(tmp_path, k, kernel):
     eps_s is the dual deposition of the parcels (1 - alpha.air): the sums
     over single cells resolve a sharp surface more finely than the
     averaging whose gradient moves the parcels, and exceed it there (cell
-    sums 0.65 against 0.60 in the bottom rows at k = 20). kernel: the
-    deposition (dual, the tutorials'; dualPoints, the wider kernel)."""
+    sums 0.65 against 0.60 in the bottom rows at k = 20)."""
     width, height, nx, ny = 0.02, 0.1, 4, 20
     dy = height/ny
     bed0, alpha0 = 0.024, 0.5
     delta_t, end_time = 5e-4, 1.5
     case = fc.make_bed(
-        str(tmp_path/('k%d-%s' % (k, kernel))), nx=nx, ny=ny, height=height,
+        str(tmp_path/('k%d' % k)), nx=nx, ny=ny, height=height,
         bed_height=bed0, alpha_s=alpha0, n_particle=k**3, d=1e-3/k,
         end_time=end_time, delta_t=delta_t, write_interval=0.25,
         settings={'width': width, 'inletVelocity': 0},
         cloud={'subModels/scalingModel': 'similarity',
                'subModels/packingModel': 'stressGradient',
-               'subModels/stressGradientCoeffs/maxStressCourant': COURANT,
-               'solution/averagingMethod': KERNELS[kernel][0],
-               'solution/solidsFraction': KERNELS[kernel][1]})
+               'subModels/stressGradientCoeffs/maxStressCourant': COURANT})
     fc.run(['scaledMPPICFoam'], cwd=case, log='log.scaledMPPICFoam')
 
     settled = fc.time_dirs(case, 1.0, end_time)
@@ -128,10 +121,10 @@ def test_settled_column_holds_the_packing_limit(tmp_path, k, kernel):
     pred_bottom = sum(e for z, e in prof if z < dy)/sum(
         1 for z, e in prof if z < dy)
     pred_centroid = sum(z*e for z, e in prof)/sum(e for z, e in prof)
-    print('%s, k %d: alpha* %.4f; eps_s largest mean %.4f, largest in a '
+    print('k %d: alpha* %.4f; eps_s largest mean %.4f, largest in a '
           'snapshot %.4f; bottom row %.4f (predicted %.4f); mean height '
           '%.5f m (predicted %.5f m; snapshots %s)'
-          % (kernel, k, continuation(f, slope), worst_mean, worst_now, bottom,
+          % (k, continuation(f, slope), worst_mean, worst_now, bottom,
              pred_bottom, heights[-1], pred_centroid,
              ' '.join('%.5f' % h for h in heights)))
     assert worst_mean <= ALPHA_PACKED + 0.02
@@ -196,61 +189,6 @@ def test_half_cell_parcels_pack_no_more_under_similarity(tmp_path):
               % (model, n_p, n_p**(1/3), res[model][0], res[model][1]))
     for i in (0, 1):
         assert res['similarity'][i] <= res['none'][i] + 0.03
-
-
-def inlet_pressure_rms(case, start):
-    """The rms of the inlet pressure about its mean from start on (Pa)."""
-    table = fc.read_dat(case, 'inletPressure')
-    time = [k for k in table if k.endswith('Time')][0]
-    p = [v for t, v in zip(table[time], table['areaAverage(p)'])
-         if t >= start]
-    mean = sum(p)/len(p)
-    return math.sqrt(sum((x - mean)**2 for x in p)/len(p))
-
-
-def test_half_cell_parcels_hold_the_limit_with_the_points_kernel(tmp_path):
-    """The bed of test_half_cell_parcels_pack_no_more_under_similarity
-    (phi_1 = 0.5, k = 19, 1 s) with the wider kernel (averagingMethod and
-    solidsFraction dualPoints): both methods run without a guard stop, the
-    bed bubbles (inlet pressure rms over 0.5-1 s above 40 Pa; with the dual
-    kernel 11-16 Pa, a bed that no longer fluidizes), and the time-averaged
-    eps_s (0.5-1 s) of the classic method stays at or below alphaPacked +
-    0.02 in every cell. The scaled method packs its emulsion nearer
-    alphaPacked by construction (Eq. 26 times 1/k: at 100 Pa eps_s 0.598
-    against 0.568), and a few of its cells pass + 0.02: held here to under
-    1% of the cells and to + 0.05. Measured (1 s, seed of the tutorial):
-    classic largest 0.597, none above 0.62, 87 Pa; scaled 0.640, 0.5% of
-    the cells above 0.62, 105 Pa (the dual kernel: 0.705 and 0.717, 3.2%
-    and 3.7% of the cells above 0.62)."""
-    nx, ny, width, height = 28, 80, 0.14, 0.4
-    cell = (width/nx)*(height/ny)*0.002
-    d = 0.00019
-    n_p = round(0.5*cell/(math.pi/6*d**3))
-    for model in ('none', 'similarity'):
-        case = fc.make_bed(
-            str(tmp_path/model), nx=nx, ny=ny, height=height,
-            bed_height=0.2, n_particle=n_p, d=d, end_time=1.0,
-            delta_t=1e-3, write_interval=0.1, settings={'statsStart': 0.5},
-            cloud={'subModels/scalingModel': model,
-                   'solution/averagingMethod': 'dualPoints',
-                   'solution/solidsFraction': 'dualPoints'})
-        rc, out = fc.run(['scaledMPPICFoam'], cwd=case,
-                         log='log.scaledMPPICFoam', check=False)
-        assert rc == 0 and 'The run diverged' not in out, out[-2000:]
-        assert 'Averaging method dualPoints' in out
-        alpha = fc.read_internal(os.path.join(case, '1', 'alpha.airMean'))
-        eps = [1 - a for a in alpha]
-        above = sum(e > ALPHA_PACKED + 0.02 for e in eps)/len(eps)
-        rms = inlet_pressure_rms(case, 0.5)
-        print('%-10s n_p %d (k %.1f): time-averaged eps_s largest %.4f, '
-              '%.2f%% of the cells above alphaPacked + 0.02; inlet pressure '
-              'rms %.1f Pa' % (model, n_p, n_p**(1/3), max(eps), 100*above,
-                               rms))
-        assert rms > 40
-        if model == 'none':
-            assert max(eps) <= ALPHA_PACKED + 0.02
-        else:
-            assert above < 0.01 and max(eps) <= ALPHA_PACKED + 0.05
 
 
 @pytest.mark.quick

@@ -36,12 +36,9 @@ def test_dual_deposition_holds_the_parcel_volume(tmp_path, ranks):
     # cells 10 mm, a step of 1e-3 s (the tutorials' cell size per step):
     # at 2e-4 s the stressGradient continuation is 25 times stiffer and its
     # kicks gathered 0.9 of solids in single cells of the cell method
-    for method in ('dual', 'cell', 'dualPoints'):
-        cloud = {'solution/solidsFraction': method}
-        if method == 'dualPoints':      # the wider kernel needs both
-            cloud['solution/averagingMethod'] = 'dualPoints'
+    for method in ('dual', 'cell'):
         case = fc.make_bed(str(tmp_path/method), end_time=0.01, delta_t=1e-3,
-                           cloud=cloud)
+                           cloud={'solution/solidsFraction': method})
         fc.run(['postProcess', '-func', 'writeCellVolumes', '-time', '0'],
                cwd=case, log='log.writeCellVolumes')
         cases[method] = fc.run_solver(case, ranks)
@@ -53,12 +50,12 @@ def test_dual_deposition_holds_the_parcel_volume(tmp_path, ranks):
         # alphac is bounded by 1 - alphaMax: no cell may reach it here
         assert amin > 0.15
         assert abs(gas - parcels) < 1e-9*parcels
-    # the methods give different fields: each path is the one run
+    # the two methods give different fields: the dual path is the one run
     t = fc.latest_time(cases['dual'])
-    fields = {m: fc.read_internal(os.path.join(c, t, 'alpha.air'))
-              for m, c in cases.items()}
-    assert fc.max_rel_diff(fields['dual'], fields['cell']) > 1e-2
-    assert fc.max_rel_diff(fields['dualPoints'], fields['dual']) > 1e-3
+    diff = fc.max_rel_diff(
+        fc.read_internal(os.path.join(cases['dual'], t, 'alpha.air')),
+        fc.read_internal(os.path.join(cases['cell'], t, 'alpha.air')))
+    assert diff > 1e-2
 
 
 def pressure_jitter(case):
@@ -89,24 +86,6 @@ def test_dual_deposition_removes_the_pressure_jitter(tmp_path):
         print('%s: step-to-step inlet pressure change rms %.2f%% of the mean'
               % (method, 100*jitter[method]))
     assert jitter['dual'] < 0.1*jitter['cell']
-
-
-@pytest.mark.quick
-@pytest.mark.parametrize('fraction, averaging', [('dualPoints', 'dualCached'),
-                                                 ('dual', 'dualPoints')])
-def test_points_kernel_needs_both_entries(tmp_path, fraction, averaging):
-    """The wider kernel changes the packing model's averages and the gas's
-    fraction alike: one without the other is refused, naming both."""
-    case = fc.make_bed(str(tmp_path/'bad'), end_time=0.0004,
-                       cloud={'solution/solidsFraction': fraction,
-                              'solution/averagingMethod': averaging})
-    rc, log = fc.run(['scaledMPPICFoam'], cwd=case, check=False)
-    assert rc != 0
-    assert 'FOAM FATAL IO ERROR' in log
-    assert ('solidsFraction %s with averagingMethod %s' % (fraction, averaging)
-            in log)
-    assert 'solidsFraction dualPoints and averagingMethod dualPoints' in log
-    assert 'kinematicCloudProperties' in log    # the dictionary's file
 
 
 @pytest.mark.quick

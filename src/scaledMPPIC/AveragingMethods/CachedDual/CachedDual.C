@@ -44,8 +44,7 @@ Foam::AveragingMethods::CachedDual<Type>::CachedDual
 (
     const IOobject& io,
     const dictionary& dict,
-    const fvMesh& mesh,
-    const bool announce
+    const fvMesh& mesh
 )
 :
     AveragingMethod<Type>(io, dict, mesh, sizing(mesh)),
@@ -54,7 +53,7 @@ Foam::AveragingMethods::CachedDual<Type>::CachedDual
     dataCell_(FieldField<Field, Type>::operator[](0)),
     dataDual_(FieldField<Field, Type>::operator[](1))
 {
-    if (announce && !cachedDualAnnounced)
+    if (!cachedDualAnnounced)
     {
         cachedDualAnnounced = true;
         Info<< "Averaging method dualCached: OpenFOAM's dual averaging with"

@@ -71,9 +71,9 @@ public:
         typedef typename AveragingMethod<Type>::TypeGrad TypeGrad;
 
 
-protected:
+private:
 
-    // Protected data (the points-only kernel, PointDual, derives)
+    // Private data
 
         //- Volumes of the cells
         const Field<scalar>& volumeCell_;
@@ -88,22 +88,13 @@ protected:
         Field<Type>& dataDual_;
 
 
-    // Protected Member Functions
+    // Private Member Functions
 
         //- The sizes of the two data fields
         static labelList sizing(const fvMesh& mesh);
 
         //- Sum the point data across processors
         void syncDualData();
-
-        //- Construct; announce: say in the log that dualCached is in use
-        CachedDual
-        (
-            const IOobject& io,
-            const dictionary& dict,
-            const fvMesh& mesh,
-            const bool announce
-        );
 
 
 public:
@@ -120,10 +111,7 @@ public:
             const IOobject& io,
             const dictionary& dict,
             const fvMesh& mesh
-        )
-        :
-            CachedDual(io, dict, mesh, true)
-        {}
+        );
 
         //- Construct copy
         CachedDual(const CachedDual<Type>& am);

@@ -33,7 +33,6 @@ void Foam::dualDeposition::calculate()
 
     cellPoints_.setSize(mesh.nCells());
     shares_.setSize(mesh.nCells());
-    cellWeights_.setSize(mesh.nCells());
 
     DynamicList<label> pts;
     DynamicList<scalar> vols;
@@ -65,12 +64,9 @@ void Foam::dualDeposition::calculate()
         }
         cellPoints_[celli] = pts;
         shares_[celli].setSize(pts.size());
-        cellWeights_[celli].setSize(pts.size());
-        const scalar sumVols = sum(vols);
         forAll(pts, k)
         {
             shares_[celli][k] = vols[k]/volumeDual[pts[k]];
-            cellWeights_[celli][k] = vols[k]/sumVols;
         }
     }
 }
@@ -84,39 +80,12 @@ Foam::dualDeposition::dualDeposition(const fvMesh& mesh)
 }
 
 
-void Foam::dualDeposition::passCellsToPoints
-(
-    scalarField& cellVolume,
-    scalarField& pointVolume
-) const
-{
-    forAll(cellVolume, celli)
-    {
-        const labelList& pts = cellPoints_[celli];
-        const scalarList& w = cellWeights_[celli];
-        forAll(pts, k)
-        {
-            pointVolume[pts[k]] += w[k]*cellVolume[celli];
-        }
-        cellVolume[celli] = 0;
-    }
-}
-
-
 Foam::tmp<Foam::scalarField> Foam::dualDeposition::fraction
 (
     const scalarField& cellVolume,
-    scalarField& pointVolume,
-    const bool pointsOnly
+    scalarField& pointVolume
 ) const
 {
-    tmp<scalarField> tfrac(new scalarField(cellVolume));
-    scalarField& frac = tfrac.ref();
-    if (pointsOnly)
-    {
-        passCellsToPoints(frac, pointVolume);
-    }
-
     mesh_.globalData().syncPointData
     (
         pointVolume,
@@ -124,6 +93,8 @@ Foam::tmp<Foam::scalarField> Foam::dualDeposition::fraction
         mapDistribute::transform()
     );
 
+    tmp<scalarField> tfrac(new scalarField(cellVolume));
+    scalarField& frac = tfrac.ref();
     forAll(frac, celli)
     {
         const labelList& pts = cellPoints_[celli];

@@ -75,11 +75,6 @@ class dualDeposition
         //- For each cell, its share of each of those points' dual volume
         List<scalarList> shares_;
 
-        //- For each cell, the share of its volume that each of those
-        //  points' tetrahedra hold (V_ck / sum_k' V_ck'; sums to one):
-        //  how the points-only kernel passes a cell's deposit on
-        List<scalarList> cellWeights_;
-
 
     // Private Member Functions
 
@@ -115,44 +110,17 @@ public:
             }
         }
 
-        //- The points of each cell's tetrahedra
-        const labelListList& cellPoints() const
-        {
-            return cellPoints_;
-        }
-
-        //- The cell-to-point weights of the points-only kernel
-        const List<scalarList>& cellWeights() const
-        {
-            return cellWeights_;
-        }
-
-        //- Pass each cell's volume on to its points by cellWeights (the
-        //  points-only kernel: the cell centre keeps nothing)
-        void passCellsToPoints
-        (
-            scalarField& cellVolume,
-            scalarField& pointVolume
-        ) const;
-
         //- Pass the point volumes (summed over processors here) on to the
-        //  cells and return the cells' volume fraction; pointsOnly: pass
-        //  the cells' own volumes to their points first
+        //  cells and return the cells' volume fraction
         tmp<scalarField> fraction
         (
             const scalarField& cellVolume,
-            scalarField& pointVolume,
-            const bool pointsOnly = false
+            scalarField& pointVolume
         ) const;
 
-        //- The solids volume fraction of the parcels of a cloud, through
-        //  the cells and points (pointsOnly false) or the points only
+        //- The solids volume fraction of the parcels of a cloud
         template<class CloudType>
-        tmp<volScalarField> solidsFraction
-        (
-            const CloudType& cloud,
-            const bool pointsOnly = false
-        ) const;
+        tmp<volScalarField> solidsFraction(const CloudType& cloud) const;
 
         virtual bool movePoints();
 };

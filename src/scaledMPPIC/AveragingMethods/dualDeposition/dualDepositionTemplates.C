@@ -19,11 +19,7 @@ License
 
 template<class CloudType>
 Foam::tmp<Foam::volScalarField>
-Foam::dualDeposition::solidsFraction
-(
-    const CloudType& cloud,
-    const bool pointsOnly
-) const
+Foam::dualDeposition::solidsFraction(const CloudType& cloud) const
 {
     scalarField cellVolume(mesh_.nCells(), Zero);
     scalarField pointVolume(mesh_.nPoints(), Zero);
@@ -58,8 +54,7 @@ Foam::dualDeposition::solidsFraction
             extrapolatedCalculatedFvPatchScalarField::typeName
         )
     );
-    ttheta.ref().primitiveFieldRef() =
-        fraction(cellVolume, pointVolume, pointsOnly);
+    ttheta.ref().primitiveFieldRef() = fraction(cellVolume, pointVolume);
     ttheta.ref().correctBoundaryConditions();
     return ttheta;
 }

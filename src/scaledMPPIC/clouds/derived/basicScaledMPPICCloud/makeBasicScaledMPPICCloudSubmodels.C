@@ -47,7 +47,6 @@ Description
 
 #include "CellSolidsFraction.H"
 #include "DualSolidsFraction.H"
-#include "PointDualSolidsFraction.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -59,7 +58,6 @@ makeScalingModelType(PowerScaling, basicScaledMPPICCloud);
 makeSolidsFractionModel(basicScaledMPPICCloud);
 makeSolidsFractionModelType(CellSolidsFraction, basicScaledMPPICCloud);
 makeSolidsFractionModelType(DualSolidsFraction, basicScaledMPPICCloud);
-makeSolidsFractionModelType(PointDualSolidsFraction, basicScaledMPPICCloud);
 
 // Into OpenFOAM's force table of the kinematic cloud (a name of our own)
 makeParticleForceModelType(EMMSBubblingDragForce, basicScaledMPPICCloud);

@@ -36,22 +36,7 @@ Foam::SolidsFractionModel<CloudType>::New(const CloudType& owner)
             << nl << "Valid " << typeName << " types: "
             << dictionaryConstructorTablePtr_->sortedToc()
             << " (cell: each parcel in the cell holding it, as OpenFOAM;"
-            << " dual: deposited through the dual mesh; dualPoints: through"
-            << " the mesh points only, with averagingMethod dualPoints)"
-            << exit(FatalIOError);
-    }
-
-    // The wider kernel changes the packing model's averages and the gas's
-    // fraction alike: one without the other would give the gas a field the
-    // packing model does not hold
-    const word averaging(dict.getOrDefault<word>("averagingMethod", "basic"));
-    if ((modelType == "dualPoints") != (averaging == "dualPoints"))
-    {
-        FatalIOErrorInFunction(dict)
-            << typeName << " " << modelType << " with averagingMethod "
-            << averaging << " in the solution dictionary of the cloud ("
-            << dict.name() << "): the points-only kernel needs both, "
-            << typeName << " dualPoints and averagingMethod dualPoints"
+            << " dual: deposited through the dual mesh)"
             << exit(FatalIOError);
     }
 

@@ -24,10 +24,7 @@ Description
       - dual: each parcel's volume deposited through the dual mesh onto the
               cell's points and back (dualDeposition): continuous and
               conservative, so that one parcel crossing a face does not make
-              the gas fraction jump;
-      - dualPoints: as dual, with the cell centre's share passed on to the
-              cell's points (a wider kernel, for parcels that fill a large
-              share of a cell; with averagingMethod dualPoints).
+              the gas fraction jump.
     The cloud keeps the last result as the registered, unwritten field
     <cloud>:solidsFraction, so that function objects (the divergence guard)
     see the fraction the gas saw without depositing again.
@@ -37,7 +34,7 @@ Usage
     \verbatim
     solution
     {
-        solidsFraction  dual;   // cell (default) | dual | dualPoints
+        solidsFraction  dual;   // cell (default) | dual
     }
     \endverbatim
 
