@@ -178,6 +178,9 @@ def test_half_cell_parcels_pack_no_more_under_similarity(tmp_path):
         rc, out = fc.run(['scaledMPPICFoam'], cwd=case,
                          log='log.scaledMPPICFoam', check=False)
         assert rc == 0 and 'The run diverged' not in out, out[-2000:]
+        # the start-up report warns of what such parcels do
+        assert re.search(r'WARNING: one parcel fills 0\.(49|5)\d* of its cell'
+                         r'[^\n]*\n?[^\n]*over-packed', out), out[:6000]
         # the guard's smoothed eps_s at each written time
         now = fc.read_dat(case, 'divergenceGuard')['epsSmoothedMax']
         assert len(now) == 10, now

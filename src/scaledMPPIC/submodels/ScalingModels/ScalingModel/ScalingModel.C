@@ -179,8 +179,10 @@ void Foam::ScalingModel<CloudType>::report() const
     {
         Info<< "    WARNING: one parcel fills " << fill.phi1 << " of its"
             << " cell (above " << parcelFill::unstableFill << "): runs with"
-            << " phi_1 ~ 0.4 blew up within 0.05 s. Use fewer particles per"
-            << " parcel." << nl;
+            << " phi_1 ~ 0.4 blew up within 0.05 s, and at phi_1 0.5 both"
+            << " methods over-packed (time-averaged eps_s up to 0.70) and"
+            << " the bed stopped bubbling (validation/report/packing.md)."
+            << " Use fewer particles per parcel." << nl;
     }
     Info<< endl;
 }
