@@ -189,3 +189,26 @@ def test_bad_budget_and_time_step(tmp_path):
         rc, log = fc.run([ALLRUN, '-models', 'none', '-deltaT', bad],
                          cwd=str(tmp_path), check=False)
         assert rc != 0 and '-deltaT %s: give a time step' % bad in log, log
+
+
+@pytest.mark.quick
+def test_changed_bed_case(tmp_path):
+    """-case with -bed 1 sweeps a changed copy of the tutorial: it needs
+    its own report folder (its results must not mix with the tutorial's),
+    one bed, and a bed case; its raw runs go to OUT/raw."""
+    bed = os.path.join(fc.ROOT, 'tutorials', 'bubblingBed1')
+    rc, log = fc.run([ALLRUN, '-bed', '1', '-case', bed], cwd=str(tmp_path),
+                     check=False)
+    assert rc != 0 and '-case with -bed 1 needs -out' in log, log
+    rc, log = fc.run([ALLRUN, '-bed', 'both', '-case', bed, '-out',
+                      str(tmp_path/'out')], cwd=str(tmp_path), check=False)
+    assert rc != 0 and '-case: give one bed' in log, log
+    rc, log = fc.run([ALLRUN, '-bed', '1', '-case', str(tmp_path), '-out',
+                      str(tmp_path/'out')], cwd=str(tmp_path), check=False)
+    assert rc != 0 and 'not a bed case (no system/caseSettings)' in log, log
+    out = tmp_path/'out'
+    rc, log = fc.run([ALLRUN, '-bed', '1', '-case', bed, '-out', str(out),
+                      '-np', '4000', '-seeds', '1', '-noStability',
+                      '-reportOnly'], cwd=str(tmp_path), check=False)
+    assert rc == 0, log
+    assert 'raw runs in %s' % os.path.join(str(out), 'raw') in log, log
