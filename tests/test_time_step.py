@@ -10,7 +10,10 @@
 # Figures from postProcessing/cloudTimeStep (the solver's table).
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
+import csv
 import math
+import os
+import shutil
 
 import pytest
 
@@ -180,3 +183,27 @@ def test_runaway_tracking_is_a_stop_not_a_hang(tmp_path):
     verdict = read_verdict(case)
     assert verdict['outcome'] == 'failed' and verdict['check'] == 'tracking'
     assert 'The tracking ran away' in out     # the warning at the removal
+
+
+@pytest.mark.quick
+def test_adaptive_step_study_tabulates_every_kept_pair(tmp_path):
+    """validation/adaptiveStep's table and CSV hold every pair kept in its
+    report folder, not only the pairs of the call's -bed and -model (it
+    once rewrote the CSV with the call's pairs alone)."""
+    kept = os.path.join(fc.ROOT, 'validation', 'report', 'adaptive-step',
+                        'runs')
+    out = tmp_path/'out'
+    shutil.copytree(kept, str(out/'runs'))
+    pairs = {n[:-len('-fixed.json')] for n in os.listdir(kept)
+             if n.endswith('-fixed.json')
+             and os.path.exists(os.path.join(
+                 kept, n.replace('-fixed', '-adaptive')))}
+    assert len(pairs) >= 2
+    rc, log = fc.run([os.path.join(fc.ROOT, 'validation', 'adaptiveStep'),
+                      '-bed', '1', '-model', 'none', '-reportOnly',
+                      '-out', str(out)], cwd=str(tmp_path), check=False)
+    assert rc == 0, log
+    with open(str(out/'adaptive-step.csv')) as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 2*len(pairs)
+    assert ({'bed%s-%s' % (r['bed'], r['model']) for r in rows} == pairs)
