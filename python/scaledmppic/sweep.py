@@ -105,11 +105,34 @@ class Run:
             'adaptive' if self.delta_t is None else '%g' % self.delta_t)
 
     def _found(self):
-        """The run's result.json: in the run folder or kept."""
+        """The run's result.json: in the run folder or kept. A result of
+        the same folder made for another window is refused, so that a call
+        with another -time or -statsFrom never reuses it silently (a
+        stability run takes any result that ran at least as far)."""
         for f in (self.result_file, self.kept_file):
             if f and os.path.exists(f):
+                self._check_window(f)
                 return f
         return None
+
+    def _check_window(self, path):
+        with open(path) as fh:
+            res = json.load(fh)
+        end, start = res.get('end_time'), res.get('stats_from')
+        if end is None:
+            return
+        if self.want_profiles:
+            same = (abs(end - self.end_time) < 1e-9 and start is not None
+                    and abs(start - self.stats_from) < 1e-9)
+        else:
+            same = end >= self.end_time - 1e-9
+        if not same:
+            raise SystemExit(
+                'validation: %s was made for %g s with averages from %g s, '
+                'and this call asks %s for %g s from %g s: give another '
+                'report folder (-out) or -runs, or remove that result'
+                % (path, end, start if start is not None else float('nan'),
+                   self.label(), self.end_time, self.stats_from))
 
     def done(self):
         return self._found() is not None

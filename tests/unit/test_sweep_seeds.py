@@ -5,7 +5,9 @@
 # synthetic results.
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
+import json
 import math
+import os
 
 import pytest
 
@@ -67,3 +69,26 @@ def test_one_seed_gives_no_row():
     runs = RUNS[:2]
     devs = {'similarity': sweep.method_deviation(runs)}
     assert sr.seed_rows(runs, devs, ['similarity']) == []
+
+
+def test_kept_result_of_another_window_is_refused(tmp_path):
+    """A kept result is found by its folder name; one made for another end
+    time or averaging start is refused with a message, not reused; a
+    stability run takes any result that ran at least as far."""
+    def run(end, start, profiles=True):
+        return sweep.Run(str(tmp_path/'raw'), '1', 'quick', 28, 200,
+                         'similarity', 400, end, start, 0.05, None,
+                         profiles=profiles, keep=str(tmp_path/'kept'))
+    kept = run(10.0, 3.0).kept_file
+    os.makedirs(os.path.dirname(kept))
+    with open(kept, 'w') as f:
+        json.dump(dict(end_time=10.0, stats_from=3.0, outcome='ok'), f)
+    assert run(10.0, 3.0).done()
+    for end, start in ((8.0, 3.0), (10.0, 2.0)):
+        with pytest.raises(SystemExit) as e:
+            run(end, start).done()
+        assert 'was made for 10 s with averages from 3 s' in str(e.value)
+        assert 'for %g s from %g s' % (end, start) in str(e.value)
+    assert run(1.0, 0.5, profiles=False).done()
+    with pytest.raises(SystemExit):
+        run(12.0, 6.0, profiles=False).done()
