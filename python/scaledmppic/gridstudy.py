@@ -19,7 +19,10 @@
 # reference's block errors averaged with the same weights: an upper bound,
 # as neighbouring columns are correlated); the bed height and the inlet
 # pressure's dominant frequency and rms as absolute differences with their
-# block errors combined.
+# block errors combined. The bed surface dominates the axial error (it is
+# where the profile is steep), so it is also given over the interior alone,
+# the rows between INTERIOR of the reference's bed height: its rms and its
+# mean, signed (positive: the run's emulsion denser than the reference's).
 # Needs numpy (Debian's python3). License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
 import math
@@ -32,6 +35,7 @@ from .reference import rms
 from .runmeasures import standard_error
 
 BED_EPS = 0.02          # a row of the bed: reference eps_s above this
+INTERIOR = (0.1, 0.8)   # the interior rows: these shares of the bed height
 # the drags compared: H_d model dictionaries of constant/cloudProperties
 DRAGS = {
     'Hd1': ('H_d = 1 (Ergun/Wen-Yu)',
@@ -39,7 +43,9 @@ DRAGS = {
     'HdTwoPhase': ('two-phase H_d', '#include "HdTwoPhase"'),
 }
 SUMMARY = ['grid', 'cell_m', 'cell_over_dp', 'cell_over_bubble', 'drag',
-           'error_axial', 'error_axial_noise', 'error_lateral_eps',
+           'error_axial', 'error_axial_noise', 'error_axial_interior',
+           'bias_axial_interior', 'error_axial_interior_noise',
+           'error_lateral_eps',
            'error_lateral_vp', 'bed_height', 'bed_height_error',
            'error_height', 'error_height_noise', 'pressure_frequency',
            'error_pressure_frequency', 'error_pressure_frequency_noise',
@@ -111,10 +117,16 @@ def errors(run, ref):
         ref_blocks)
     axial = np.mean(run['axial_blocks'], axis=0)
     bed = ref_axial > BED_EPS
+    noise = np.hypot(np.asarray(run['axial_block_error']), ref_err)
+    z = np.asarray(run['z'])
+    inside = ((z >= INTERIOR[0]*ref['bed_height'])
+              & (z <= INTERIOR[1]*ref['bed_height']))
     out = dict(
         error_axial=rms((axial - ref_axial)[bed]),
-        error_axial_noise=rms(np.hypot(np.asarray(run['axial_block_error']),
-                                       ref_err)[bed]))
+        error_axial_noise=rms(noise[bed]),
+        error_axial_interior=rms((axial - ref_axial)[inside]),
+        bias_axial_interior=float(np.mean((axial - ref_axial)[inside])),
+        error_axial_interior_noise=rms(noise[inside]))
     wx = overlap_weights(len(ref['x']), len(run['x']))
     for key in ('eps', 'vp'):
         e, n = [], []

@@ -32,6 +32,7 @@ def run(axial_blocks, x_n, eps, vp, height, freq, prms, err=0.01):
     """A result.json-like dict with one lateral height."""
     n = len(axial_blocks[0])
     return dict(axial_blocks=axial_blocks, axial_block_error=[err]*n,
+                z=list((np.arange(n) + 0.5)/n),
                 x=list(np.linspace(0, 1, x_n)),
                 lateral=[dict(eps=eps, eps_error=[err]*x_n, vp=vp,
                               vp_error=[err]*x_n)],
@@ -70,6 +71,25 @@ def test_errors_against_a_finer_reference():
     ref['axial_blocks'] = [[0.6, 0.4, 0.0, 0.0]]*3
     me['axial_blocks'] = [[0.5, 0.3]]*2
     assert gridstudy.errors(me, ref)['error_axial'] == pytest.approx(0.0)
+
+
+def test_interior_error_leaves_the_surface_out():
+    """The interior axial error and bias: the rows between 0.1 and 0.8 of
+    the reference's bed height only (rows at z 0.125, 0.375, 0.625 of a
+    bed 1.0 high; the row at 0.875 is the surface)."""
+    ref = run([[0.5, 0.5, 0.5, 0.3]]*3, 2, [0.4, 0.4], [0.0, 0.0], 1.0,
+              3.0, 100.0)
+    me = run([[0.52, 0.49, 0.53, 0.8]]*2, 2, [0.4, 0.4], [0.0, 0.0], 1.0,
+             3.0, 100.0, err=0.02)
+    e = gridstudy.errors(me, ref)
+    d = np.array([0.02, -0.01, 0.03])
+    assert e['error_axial_interior'] == pytest.approx(
+        math.sqrt(np.mean(d**2)))
+    assert e['bias_axial_interior'] == pytest.approx(np.mean(d))
+    assert e['error_axial_interior_noise'] == pytest.approx(0.02)
+    # the surface row counts in the whole-bed error
+    assert e['error_axial'] == pytest.approx(
+        math.sqrt(np.mean(np.append(d, 0.5)**2)))
 
 
 def test_the_rule_from_the_rows():
