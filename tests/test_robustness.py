@@ -412,9 +412,13 @@ def test_killed_run_restarts_to_the_uninterrupted_result(tmp_path, ranks):
     # aside, in every processor folder
     out = open(os.path.join(killed, 'log.restart')).read()
     if cut[-1]:
+        # in how many folders the time was (processor0 had it: that is when
+        # the kill came; processor1 where it had begun)
+        here = 1 + (int(begun1[-1]) if ranks > 1 else 0)
         assert re.search(r'writeInProgress: time %s was being written when'
-                         r' the last run stopped: moved aside'
-                         % re.escape(cut[-1]), out)
+                         r' the last run stopped: moved aside to \S+ \(in %d'
+                         r' of %d folder\(s\)\)'
+                         % (re.escape(cut[-1]), here, ranks), out), out[:3000]
     aside = sorted(d for d in os.listdir(folder(killed)) if '.incomplete' in d)
     print('moved aside:', aside)
     n_cut = len([c for c in cut if c])

@@ -78,6 +78,7 @@ void Foam::writeInProgress::recover(const argList& args)
 
         for (const word& t : cutOff)
         {
+            label movedHere = 0;
             for (const fileName& d : dirs)
             {
                 if (isDir(d/t))
@@ -88,13 +89,15 @@ void Foam::writeInProgress::recover(const argList& args)
                         aside = d/t + ".incomplete" + Foam::name(i);
                     }
                     mv(d/t, aside);
-                    ++moved;
+                    ++movedHere;
                 }
             }
+            moved += movedHere;
             Info<< "writeInProgress: time " << t << " was being written"
                 << " when the last run stopped: moved aside to "
-                << t << ".incomplete (in " << dirs.size()
-                << " folder(s)); the run starts from a complete time"
+                << t << ".incomplete (in " << movedHere << " of "
+                << dirs.size() << " folder(s)); the run starts from a"
+                << " complete time"
                 << nl << endl;
         }
         for (const fileName& d : dirs)
