@@ -32,8 +32,13 @@ Description
     own velocity, so its corrections do not sum to the stress force; in a
     bubbling bed their sum is a net downward force of 0.2-0.4 g that takes
     the drag beyond the bed weight and holds the bed still. Here every parcel
-    gets its share of -grad(tau_f): over the bed the corrections sum to the
-    stress on the walls, and momentum is exchanged only between parcels.
+    gets its share of -grad(tau_f), interpolated at the parcel. While the
+    parcels are small against the averaging the corrections sum to about the
+    stress on the walls (measured on bubbling beds: +0.01 of the weight,
+    upward, at phi_1 = n_p V_p/V_cell up to 0.1). They do not when a parcel
+    fills a large share of a cell: their sum was a downward force of 0.2 of
+    the weight at phi_1 0.25 and 0.64 at phi_1 0.5, which presses the bed
+    onto its bottom (validation/report/packing.md).
 
     The packing limit. Eq. 26 diverges at alphaPacked, so a stress divided
     by k still stops the packing just below alphaPacked, only closer to it:
