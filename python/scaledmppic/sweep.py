@@ -105,19 +105,20 @@ class Run:
             'adaptive' if self.delta_t is None else '%g' % self.delta_t)
 
     def _found(self):
-        """The run's result.json: in the run folder or kept. A result of
-        the same folder made for another window is refused, so that a call
-        with another -time or -statsFrom never reuses it silently (a
-        stability run takes any result that ran at least as far)."""
+        """The run's result.json (in the run folder or kept), read, or None.
+        A result of the same folder made for another window is refused, so
+        that a call with another -time or -statsFrom never reuses it
+        silently (a stability run takes any result that ran at least as
+        far)."""
         for f in (self.result_file, self.kept_file):
             if f and os.path.exists(f):
-                self._check_window(f)
-                return f
+                with open(f) as fh:
+                    res = json.load(fh)
+                self._check_window(f, res)
+                return res
         return None
 
-    def _check_window(self, path):
-        with open(path) as fh:
-            res = json.load(fh)
+    def _check_window(self, path, res):
         end, start = res.get('end_time'), res.get('stats_from')
         if end is None:
             return
@@ -141,8 +142,7 @@ class Run:
         """The run's result.json, with the role the sweep gives it now (a
         completed sweep run may serve the stability map: its simulated time
         is in the result)."""
-        with open(self._found()) as f:
-            res = json.load(f)
+        res = self._found()
         res['role'] = 'sweep' if self.want_profiles else 'stability'
         return res
 
