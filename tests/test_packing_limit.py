@@ -215,3 +215,64 @@ def test_no_correction_across_the_depth_of_a_pseudo_2D_bed(tmp_path):
     corr = fc.read_cloud_field(os.path.join(lag, 'UCorrect'))
     assert max(abs(u[0]) for u in corr) > 1e-4      # the bed is corrected
     assert max(abs(u[2]) for u in corr) == 0.0      # but not across it
+
+
+def correction_forces(case, t, model, delta_t):
+    """The sum over the parcels of n_p m_p dU/deltaT of the packing
+    corrections that Test-scaledPackingCorrection wrote, the wall force it
+    wrote beside them, and the parcels' weight (N)."""
+    out = os.path.join(case, 'postProcessing', 'packingCorrection', t)
+    rows = [line.split() for line in open(os.path.join(out, model + '.dat'))]
+    lag = os.path.join(case, t, 'lagrangian', 'kinematicCloud')
+    d = fc.read_cloud_field(os.path.join(lag, 'd'))
+    rho = fc.read_cloud_field(os.path.join(lag, 'rho'))
+    assert len(rows) == len(d) == len(rho) > 100
+    total, weight = [0.0, 0.0, 0.0], 0.0
+    for r, x, rh in zip(rows, d, rho):
+        m = float(r[2])*rh*math.pi/6*x**3
+        weight += 9.81*m
+        for c in range(3):
+            total[c] += m*float(r[3 + c])/delta_t
+    wall = [float(v) for v in
+            open(os.path.join(out, model + '.wallForce')).read().split()]
+    return total, wall, weight
+
+
+@pytest.mark.quick
+def test_conservative_corrections_sum_to_the_wall_force(tmp_path):
+    """correction conservative gives each parcel its share of the nodes'
+    stress force with the weights of its deposit, so that the corrections
+    n_p m_p dU/dt of all parcels sum to the integral of -grad(tau_f): the
+    stress on the walls. Parcels that each fill half a cell (phi_1 0.5, on
+    the 10 mm cells of a 14 x 40 bed), 0.03 s after a packed start at
+    eps_s 0.5: the sum and the wall force (computed by the test tool over the
+    boundary faces, not through the nodes) agree in the solved directions
+    to 1e-9 of the weight, for both scaling models. With interpolated
+    corrections they did not (printed)."""
+    d = 0.00019
+    n_p = round(0.5*0.01*0.01*0.002/(math.pi/6*d**3))
+    delta_t = 2e-4
+    case = fc.make_bed(
+        str(tmp_path/'bed'), n_particle=n_p, d=d, end_time=0.03,
+        alpha_s=0.5, delta_t=delta_t,
+        cloud={'subModels/stressGradientCoeffs/correction': 'conservative'})
+    fc.run(['scaledMPPICFoam'], cwd=case, log='log.scaledMPPICFoam')
+    t = fc.latest_time(case)
+    assert float(t) == pytest.approx(0.03)
+    for correction in ('conservative', 'interpolated'):
+        fc.foam_set(case, CLOUD, 'subModels/stressGradientCoeffs/correction',
+                    correction)
+        for model in ('none', 'similarity'):
+            fc.foam_set(case, CLOUD, 'subModels/scalingModel', model)
+            fc.run(['Test-scaledPackingCorrection', '-latestTime'], cwd=case,
+                   log='log.test.%s.%s' % (correction, model))
+            total, wall, weight = correction_forces(case, t, model, delta_t)
+            miss = max(abs(total[c] - wall[c]) for c in (0, 1))/weight
+            print('%-12s %-10s corrections (%.6g, %.6g) N, wall force '
+                  '(%.6g, %.6g) N, weight %.6g N: |difference|/weight %.3g'
+                  % (correction, model, total[0], total[1], wall[0], wall[1],
+                     weight, miss))
+            if correction == 'conservative':
+                assert miss < 1e-9
+                # the stress carries part of the bed onto the bottom
+                assert wall[1] > 1e-3*weight

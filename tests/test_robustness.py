@@ -148,6 +148,18 @@ BROKEN = {
                               'alphaLinear', 0.58),
         ['scaledMPPICFoam'], ['alphaLinear', 'maxStressCourant',
                               'stressGradientCoeffs']),
+    'unknown-stress-correction': (
+        lambda c: fc.foam_set(c, CLOUD, 'subModels/stressGradientCoeffs/'
+                              'correction', 'exact'),
+        ['scaledMPPICFoam'], ['correction exact', 'interpolated',
+                              'conservative', 'stressGradientCoeffs']),
+    'conservative-correction-on-cell-averaging': (
+        lambda c: [fc.foam_set(c, CLOUD, 'subModels/stressGradientCoeffs/'
+                               'correction', 'conservative'),
+                   fc.foam_set(c, CLOUD, 'solution/averagingMethod',
+                               'basic')],
+        ['scaledMPPICFoam'], ['averagingMethod basic', 'conservative',
+                              'dualCached', 'solution']),
     'deltaT-zero': (
         lambda c: fc.foam_set(c, CONTROL, 'deltaT', 0),
         ['scaledMPPICFoam'], ['deltaT 0', 'controlDict', 'positive, finite']),

@@ -21,6 +21,8 @@ License
 #include "cloudAverages.H"
 #include "solvedCellSize.H"
 #include "meshTools.H"
+#include "dualMeshVolumes.H"
+#include "polyMeshTetDecomposition.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -45,6 +47,10 @@ Foam::PackingModels::StressGradient<CloudType>::StressGradient
     volumeAverage_(nullptr),
     stressAverage_(),
     excessAverage_(),
+    conservative_(false),
+    tets_(),
+    stressForce_(),
+    excessForce_(),
     loggedDeltaT_(-1),
     loggedFactors_()
 {
@@ -101,11 +107,38 @@ Foam::PackingModels::StressGradient<CloudType>::StressGradient
     }
     maxDeltaT_ = holdDeltaT_;   // known before the parcels are
 
+    const word correction =
+        coeffs.getOrDefault<word>("correction", "interpolated");
+    if (correction != "interpolated" && correction != "conservative")
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "correction " << correction << ": unknown; the parcels get"
+            << " the stress force either interpolated (the default) or"
+            << " conservative (the transpose of the dual deposition)"
+            << exit(FatalIOError);
+    }
+    conservative_ = (correction == "conservative");
+    if (conservative_)
+    {
+        const dictionary& solution = owner.solution().dict();
+        const word averaging = solution.get<word>("averagingMethod");
+        if (averaging != "dual" && averaging != "dualCached")
+        {
+            FatalIOErrorInFunction(solution)
+                << "averagingMethod " << averaging << ": the conservative"
+                << " correction of stressGradient distributes the force"
+                << " on the nodes of the dual averaging; use dualCached"
+                << " or dual" << exit(FatalIOError);
+        }
+    }
+
     Info<< "    stressGradient: stress continued where c deltaT/h reaches "
         << maxStressCourant_ << ", h = " << cellSize_ << " m (smallest cell"
         << " in the solved directions); an adaptive step keeps it exact up"
         << " to eps_s " << alphaExact_ << " and holds a packed cell within "
-        << holdTolerance_ << " (deltaT <= " << holdDeltaT_ << " s)" << endl;
+        << holdTolerance_ << " (deltaT <= " << holdDeltaT_ << " s); "
+        << (conservative_ ? "conservative" : "interpolated")
+        << " corrections" << endl;
 }
 
 
@@ -129,6 +162,10 @@ Foam::PackingModels::StressGradient<CloudType>::StressGradient
     volumeAverage_(cm.volumeAverage_),
     stressAverage_(),
     excessAverage_(),
+    conservative_(cm.conservative_),
+    tets_(cm.tets_),
+    stressForce_(),
+    excessForce_(),
     loggedDeltaT_(cm.loggedDeltaT_),
     loggedFactors_(cm.loggedFactors_)
 {}
@@ -222,6 +259,99 @@ Foam::label Foam::PackingModels::StressGradient<CloudType>::factorIndex
         }
     }
     return best;
+}
+
+
+template<class CloudType>
+Foam::autoPtr
+<
+    typename Foam::PackingModels::StressGradient<CloudType>::nodalForce
+>
+Foam::PackingModels::StressGradient<CloudType>::nodalForces
+(
+    const AveragingMethod<scalar>& field
+)
+{
+    const fvMesh& mesh = this->owner().mesh();
+    if (tets_.empty())
+    {
+        DynamicList<tetIndices> tets(12*mesh.nCells());
+        forAll(mesh.cells(), celli)
+        {
+            tets.append
+            (
+                polyMeshTetDecomposition::cellTetIndices(mesh, celli)
+            );
+        }
+        tets_.transfer(tets);
+    }
+
+    autoPtr<nodalForce> tforce(new nodalForce);
+    vectorField& cells = tforce->cells;
+    vectorField& points = tforce->points;
+    cells.setSize(mesh.nCells(), Zero);
+    points.setSize(mesh.nPoints(), Zero);
+
+    // Each tetrahedron's force V_t grad(field) goes to the solids at its
+    // four nodes, in proportion to their solids fraction: node n gets
+    // V_t grad(field) eps_s,n/sum_m eps_s,m. (Equal quarters would give a
+    // node without solids a share that no parcel takes.) Per unit solids
+    // volume of the node, V_n eps_s,n, that is V_t grad(field)/(V_n sum_m
+    // eps_s,m), summed here over the node's tetrahedra.
+    const scalarField& alphaCell = (*volumeAverage_)[0];
+    const scalarField& alphaPoint = (*volumeAverage_)[1];
+    const barycentric centre(0.25, 0.25, 0.25, 0.25);   // unused by Dual
+    for (const tetIndices& tetIs : tets_)
+    {
+        const label celli = tetIs.cell();
+        const triFace triIs(tetIs.faceTriIs(mesh));
+        const scalar solids =
+            alphaCell[celli] + alphaPoint[triIs[0]] + alphaPoint[triIs[1]]
+          + alphaPoint[triIs[2]];
+        if (solids < VSMALL)
+        {
+            continue;       // no solids: the stress is zero at its nodes
+        }
+
+        vector grad = field.interpolateGrad(centre, tetIs);
+        meshTools::constrainDirection(mesh, mesh.solutionD(), grad);
+        grad *= tetIs.tet(mesh).mag()/solids;
+
+        cells[celli] += grad;
+        for (label k = 0; k < 3; ++k)
+        {
+            points[triIs[k]] += grad;
+        }
+    }
+    mesh.globalData().syncPointData
+    (
+        points,
+        plusEqOp<vector>(),
+        mapDistribute::transform()
+    );
+
+    // Over the node volumes of the dual averaging: a quarter of the cell
+    // volume, a quarter of the point's dual volume
+    cells /= 0.25*mesh.V();
+    points /= 0.25*dualMeshVolumes::New(mesh).volumeDual();
+    return tforce;
+}
+
+
+template<class CloudType>
+Foam::vector Foam::PackingModels::StressGradient<CloudType>::share
+(
+    const nodalForce& force,
+    const barycentric& w,
+    const tetIndices& tetIs
+) const
+{
+    const triFace triIs(tetIs.faceTriIs(this->owner().mesh()));
+    return
+        w[0]*force.cells[tetIs.cell()]
+      + w[1]*force.points[triIs[0]]
+      + w[2]*force.points[triIs[1]]
+      + w[3]*force.points[triIs[2]];
 }
 
 
@@ -335,6 +465,8 @@ void Foam::PackingModels::StressGradient<CloudType>::cacheFields
 
     stressAverage_.clear();
     excessAverage_.clear();
+    stressForce_.clear();
+    excessForce_.clear();
     if (!store)
     {
         volumeAverage_ = nullptr;
@@ -407,6 +539,17 @@ void Foam::PackingModels::StressGradient<CloudType>::cacheFields
         }
     }
 
+    if (conservative_)
+    {
+        stressForce_.setSize(factors_.size());
+        excessForce_.setSize(factors_.size());
+        forAll(factors_, i)
+        {
+            stressForce_.set(i, nodalForces(stressAverage_[i]));
+            excessForce_.set(i, nodalForces(excessAverage_[i]));
+        }
+    }
+
     logContinuation(deltaT);
 }
 
@@ -420,14 +563,26 @@ Foam::PackingModels::StressGradient<CloudType>::velocityCorrection
 ) const
 {
     const tetIndices tetIs(p.currentTetIndices());
+    const scalar f = this->owner().scalingModel().factor(p.nParticle());
+    const label i = factorIndex(f);
+
+    if (conservative_)
+    {
+        // The parcel's share of its nodes' force, with the weights of its
+        // deposit (nodalForces): 1/k^m of this parcel (Eq. 43) on the
+        // stress, the step's slope on the excess
+        const barycentric& w = p.coordinates();
+        const vector force =
+            f*share(stressForce_[i], w, tetIs)
+          + slope_*share(excessForce_[i], w, tetIs);
+        return -deltaT*force/p.rho();
+    }
 
     // Bounded below: a parcel alone in dilute gas feels a vanishing stress
     const scalar alpha =
         max(volumeAverage_->interpolate(p.coordinates(), tetIs), 1e-3);
 
     // 1/k^m of this parcel: the scaled inter-particle force (Eq. 43) ...
-    const scalar f = this->owner().scalingModel().factor(p.nParticle());
-    const label i = factorIndex(f);
     vector tauGrad =
         f*stressAverage_[i].interpolateGrad(p.coordinates(), tetIs);
 

@@ -93,6 +93,27 @@ Description
       noise; the fixed 1e-3 s, close to deltaT_hold, held 0.62.)
     With a fixed step the limits are only reported.
 
+    How the force reaches the parcels (correction):
+    - interpolated (default): the gradient of the averaged stress and the
+      solids fraction are interpolated at the parcel, as above;
+    - conservative: the transpose of the deposition, as in momentum-
+      conserving PIC. The dual averaging deposits a parcel on the nodes n
+      of its tetrahedron (cell centre and three points) with its
+      barycentric weights w_pn, so that eps_s,n = sum_p w_pn n_p V_p/V_n
+      (V_n a quarter of the cell or dual volume). The stress force on a
+      tetrahedron t, V_t grad(tau_f), goes to the solids at its four nodes
+      in proportion to their solids fraction, and each parcel gets the
+      share of its volume in each node:
+
+          dU = -dt/rho_p sum_n w_pn sum_(t at n) V_t grad(tau_f)_t
+                                                 / (V_n sum_(m of t) eps_s,m)
+
+      so that the parcels' corrections sum to sum_t V_t grad(tau_f)_t, the
+      stress on the walls, however large a parcel is against its cell (with
+      interpolated corrections the sum was -0.64 of the bed weight at
+      phi_1 0.5). In a uniform region it is the interpolated correction.
+      It needs the dual averaging (dual or dualCached).
+
     The correction acts in the mesh's solved directions only (a pseudo-2D
     bed has no motion across its depth; OpenFOAM's explicit model, kept
     identical to the stock solver, does not constrain it).
@@ -118,6 +139,8 @@ Usage
                                     // (default alphaPacked - 0.02)
             holdTolerance 0.02;     // adaptive step: a packed cell's weight
                                     // compresses at most this (default)
+            correction  interpolated; // or conservative (default
+                                      // interpolated)
         }
     }
     \endverbatim
@@ -134,6 +157,7 @@ SourceFiles
 #include "packingStepLimit.H"
 #include "AveragingMethod.H"
 #include "PtrList.H"
+#include "tetIndices.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -194,6 +218,25 @@ class StressGradient
         //- Per factor: the excess max(alpha - alpha*, 0)
         PtrList<AveragingMethod<scalar>> excessAverage_;
 
+        //- Whether the corrections are the transpose of the deposition
+        bool conservative_;
+
+        //- The mesh's tetrahedra (conservative: made on first use)
+        List<tetIndices> tets_;
+
+        //- Conservative: a nodal force per unit solids volume at the
+        //  cell-centre nodes and at the point nodes
+        struct nodalForce
+        {
+            vectorField cells;
+            vectorField points;
+        };
+
+        //- Conservative, per factor: the nodal force of the f-free stress
+        //  and of the excess (each parcel applies its own f and the slope)
+        PtrList<nodalForce> stressForce_;
+        PtrList<nodalForce> excessForce_;
+
         //- The step and factors of the last logged continuation
         scalar loggedDeltaT_;
         scalarList loggedFactors_;
@@ -207,6 +250,22 @@ class StressGradient
 
         //- The index in factors_ for a parcel's factor
         label factorIndex(const scalar factor) const;
+
+        //- Conservative: the force per unit solids volume of the nodes
+        //  from the gradient of an averaged field
+        autoPtr<nodalForce> nodalForces
+        (
+            const AveragingMethod<scalar>& field
+        );
+
+        //- Conservative: a nodal force at a parcel, with the weights of
+        //  its deposit
+        vector share
+        (
+            const nodalForce& force,
+            const barycentric& w,
+            const tetIndices& tetIs
+        ) const;
 
         //- Log the continuation points when the step or factors change
         void logContinuation(const scalar deltaT);

@@ -177,8 +177,10 @@ void Foam::ScalingModel<CloudType>::report() const
     }
     if (fill.phi1 > parcelFill::unstableFill)
     {
-        Info<< "    WARNING: one parcel fills " << fill.phi1 << " of its"
-            << " cell (above " << parcelFill::unstableFill << "): runs with"
+        // Foam::name: 6 digits, whatever the case's writePrecision
+        Info<< "    WARNING: one parcel fills " << Foam::name(fill.phi1)
+            << " of its cell (above " << Foam::name(parcelFill::unstableFill)
+            << "): runs with"
             << " phi_1 ~ 0.4 blew up within 0.05 s, and at phi_1 0.5 both"
             << " methods over-packed (time-averaged eps_s up to 0.70) and"
             << " the bed stopped bubbling (validation/report/packing.md)."
