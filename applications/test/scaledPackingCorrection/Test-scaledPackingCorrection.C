@@ -30,9 +30,10 @@ Description
     (the mean of tau_f at the triangle's points) times its outward area
     (Fx Fy Fz, N): the integral of -grad(tau_f) over the domain, which the
     parcels' corrections n_p m_p dU/dt sum to when they conserve momentum
-    (correction conservative, uniform n_p). For stressGradient the last two columns are the continuation
-    point of the parcel's factor and the largest volume fraction at the
-    nodes the parcel's correction is interpolated from (dual averaging: the
+    (correction conservative, uniform n_p). For stressGradient the last two
+    columns of the .dat file are the continuation point of the parcel's
+    factor and the largest volume fraction at the nodes the parcel's
+    correction is interpolated from (dual averaging: the
     four vertices of its tet, cell centre and three points; otherwise its
     cell): where alphaMax < alphaStar the correction is the paper's 1/k^m
     times the stress gradient, with no continuation.
