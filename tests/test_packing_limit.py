@@ -163,18 +163,25 @@ def test_half_cell_parcels_pack_no_more_under_similarity(tmp_path):
     holds alphaPacked + 0.02 at this parcel size (time-averaged dual eps_s
     up to 0.70 in single cells, whatever the step: 0.70, 0.71, 0.74 at 1e-3,
     5e-4, 2.5e-4 s): a bed of parcels half a cell in size is not resolved
-    by the averaging (validation/report/packing.md)."""
+    by the averaging (validation/report/packing.md). With correction
+    conservative (no self-force) the scaled run holds it: every cell's
+    eps_s averaged over 0.5-1 s at most alphaPacked + 0.02 (measured
+    0.558; the bed is agitated and expanded instead, packing.md)."""
     nx, ny, width, height = 28, 80, 0.14, 0.4
     cell = (width/nx)*(height/ny)*0.002
     d = 0.00019
     n_p = round(0.5*cell/(math.pi/6*d**3))
     res = {}
-    for model in ('none', 'similarity'):
+    for model, correction in (('none', 'interpolated'),
+                              ('similarity', 'interpolated'),
+                              ('similarity', 'conservative')):
         case = fc.make_bed(
-            str(tmp_path/model), nx=nx, ny=ny, height=height,
-            bed_height=0.2, n_particle=n_p, d=d, end_time=1.0,
-            delta_t=1e-3, write_interval=0.1, settings={'statsStart': 0.5},
-            cloud={'subModels/scalingModel': model})
+            str(tmp_path/(model + '-' + correction)), nx=nx, ny=ny,
+            height=height, bed_height=0.2, n_particle=n_p, d=d,
+            end_time=1.0, delta_t=1e-3, write_interval=0.1,
+            settings={'statsStart': 0.5},
+            cloud={'subModels/scalingModel': model,
+                   'subModels/stressGradientCoeffs/correction': correction})
         rc, out = fc.run(['scaledMPPICFoam'], cwd=case,
                          log='log.scaledMPPICFoam', check=False)
         assert rc == 0 and 'The run diverged' not in out, out[-2000:]
@@ -186,6 +193,12 @@ def test_half_cell_parcels_pack_no_more_under_similarity(tmp_path):
         assert len(now) == 10, now
         alpha = fc.read_internal(os.path.join(case, '1', 'alpha.airMean'))
         mean = [[1 - alpha[j*nx + i] for i in range(nx)] for j in range(ny)]
+        if correction == 'conservative':
+            largest = max(max(r) for r in mean)
+            print('%-10s %s: largest cell eps_s of the 0.5-1 s average %.4f'
+                  % (model, correction, largest))
+            assert largest <= ALPHA_PACKED + 0.02
+            continue
         res[model] = (max(now[1:]), max(max(r) for r in smoothed(mean)))
         print('%-10s n_p %d (k %.1f): largest smoothed eps_s after 0.1 s '
               '%.4f, of the 0.5-1 s average %.4f'
@@ -276,3 +289,59 @@ def test_conservative_corrections_sum_to_the_wall_force(tmp_path):
                 assert miss < 1e-9
                 # the stress carries part of the bed onto the bottom
                 assert wall[1] > 1e-3*weight
+
+
+def lone_parcels_case(dest, positions, delta_t):
+    """Parcels that each fill half of a 10 mm cell (phi_1 0.5) at the given
+    (x, y) in an empty 14 x 40 bed, written after one step."""
+    d = 0.00019
+    n_p = round(0.5*0.01*0.01*0.002/(math.pi/6*d**3))
+    case = fc.make_bed(dest, n_particle=n_p, d=d, end_time=delta_t,
+                       delta_t=delta_t)
+    path = os.path.join(case, 'constant', 'kinematicCloudPositions')
+    text = open(path).read()
+    head = text[:text.index('\n(\n')].rsplit('\n', 1)[0]
+    with open(path, 'w') as f:
+        f.write(head + '\n%d\n(\n' % len(positions))
+        for x, y in positions:
+            f.write('(%r %r 0.001)\n' % (x, y))
+        f.write(')\n')
+    fc.run(['scaledMPPICFoam'], cwd=case, log='log.scaledMPPICFoam')
+    return case, fc.latest_time(case)
+
+
+@pytest.mark.quick
+def test_conservative_correction_has_no_self_force(tmp_path):
+    """A lone parcel far from the walls feels no net force of its own
+    deposit's stress with correction conservative: each tetrahedron's force
+    goes back to the solids that made it, and the forces of one parcel's
+    tetrahedra sum to the stress on the (absent) walls, zero. The parcel
+    fills half a 10 mm cell and sits off its cell centre, so that its
+    deposit is uneven; with interpolated corrections it pushes itself
+    (printed: thousands of g). Three such parcels side by side push each
+    other apart with corrections that sum to zero."""
+    delta_t = 2e-4
+    for name, positions in (('lone', [(0.0731, 0.2043)]),
+                            ('three', [(0.0731, 0.2043), (0.0762, 0.2071),
+                                       (0.0702, 0.2055)])):
+        case, t = lone_parcels_case(str(tmp_path/name), positions, delta_t)
+        for correction in ('conservative', 'interpolated'):
+            fc.foam_set(case, CLOUD,
+                        'subModels/stressGradientCoeffs/correction',
+                        correction)
+            fc.run(['Test-scaledPackingCorrection', '-latestTime'], cwd=case,
+                   log='log.test.' + correction)
+            out = os.path.join(case, 'postProcessing', 'packingCorrection', t)
+            rows = [[float(v) for v in line.split()]
+                    for line in open(os.path.join(out, 'similarity.dat'))]
+            assert len(rows) == len(positions)
+            accel = [[r[3 + c]/delta_t/9.81 for c in (0, 1)] for r in rows]
+            net = [sum(a[c] for a in accel) for c in (0, 1)]
+            largest = max(math.hypot(*a) for a in accel)
+            print('%-5s %-12s largest correction %.4g g, net %.3g, %.3g g'
+                  % (name, correction, largest, net[0], net[1]))
+            if correction == 'conservative':
+                # equal parcels: the net force is the sum of the accelerations
+                assert max(abs(v) for v in net) < 1e-9*max(largest, 1.0)
+                if name == 'three':
+                    assert largest > 10        # they do push each other

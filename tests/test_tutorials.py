@@ -12,9 +12,11 @@ import os
 import shutil
 import sys
 
+import numpy as np
 import pytest
 
 from scaledmppic import case as fc
+from scaledmppic import runmeasures as rm
 
 
 def allrun(tmp_path, bed, *args, name='case', settings=None, seed=None,
@@ -138,7 +140,8 @@ def test_bed1_quick_bubbles(tmp_path):
     tests/unit/test_bubbles.py); the bed expanded above its static height
     and well below the top; every parcel still in the domain; and the gas
     carrying the bed (the mean inlet pressure within 15% of the bed's
-    weight per area)."""
+    weight per area; the drag, bedMonitor's dragSupport, within 10%, and
+    the inlet pressure within 0.06 of the weight of the drag)."""
     case = allrun(tmp_path, 'bubblingBed1', '-quick', '-endTime', '3',
                   '-noPlots', name='bed1',
                   settings={'quick/writeInterval': 0.05}, timeout=1200)
@@ -159,3 +162,14 @@ def test_bed1_quick_bubbles(tmp_path):
     n, _ = fc.cloud_mass(os.path.join(case, fc.latest_time(case)))
     assert n == n0
     assert abs(res['mean_inlet_pressure_Pa']/res['bed_weight_Pa'] - 1) < 0.15
+    # bedMonitor's dragSupport: the drag carries the bed (it is fluidized),
+    # and the gas's pressure drop carries what the drag gives the gas (at
+    # phi_1 0.07; measured here 1.027 and 0.985; the sweep's 12 s runs at
+    # n_p 250 and 1000: 0.02-0.04 apart)
+    t, w, drag = rm.table_window(case, 'bedMonitor', 'dragSupport', 1, 3)
+    support = float(np.sum(w*drag)/np.sum(w))
+    pressure = res['mean_inlet_pressure_Pa']/res['bed_weight_Pa']
+    print('drag on the parcels / weight %.3f, inlet pressure / weight %.3f'
+          % (support, pressure))
+    assert len(t) > 1000 and abs(support - 1) < 0.1
+    assert abs(pressure - support) < 0.06

@@ -53,6 +53,7 @@ Foam::functionObjects::bedMonitor::bedMonitor
     geometrySet_(false),
     up_(Zero),
     bottom_(0),
+    gravity_(0),
     clock_(),
     startTime_(runTime.value()),
     endTime_(runTime.endTime().value()),
@@ -60,7 +61,8 @@ Foam::functionObjects::bedMonitor::bedMonitor
     bedHeight_(0),
     Co_(0),
     wall_(0),
-    left_(0)
+    left_(0),
+    dragSupport_(0)
 {
     read(dict);
 
@@ -75,6 +77,7 @@ Foam::functionObjects::bedMonitor::bedMonitor
         writeTabbed(os, "deltaT");
         writeTabbed(os, "wallTime");
         writeTabbed(os, "timeLeft");
+        writeTabbed(os, "dragSupport");
         os  << endl;
     }
 }
@@ -121,6 +124,7 @@ bool Foam::functionObjects::bedMonitor::execute()
         {
             g = time_.findObject<uniformDimensionedVectorField>("g");
         }
+        gravity_ = g ? mag(g->value()) : 0;
         up_ =
             (g && mag(g->value()) > 0)
           ? vector(-g->value()/mag(g->value()))
@@ -143,6 +147,17 @@ bool Foam::functionObjects::bedMonitor::execute()
     parcels_ = returnReduce(cloud.nParcels(), sumOp<label>());
     bedHeight_ = (top > -GREAT) ? top - bottom_ : 0;
     Co_ = gasCourantNumber(phi);
+
+    // The gas's force on the parcels over the step, -UTrans/deltaT (UTrans:
+    // the momentum the cloud gave the gas), along up, over their weight
+    const auto* UTrans =
+        findObject<volVectorField::Internal>(cloudName_ + ":UTrans");
+    const scalar weight =
+        returnReduce(cloud.massInSystem(), sumOp<scalar>())*gravity_;
+    dragSupport_ =
+        (UTrans && weight > 0)
+      ? -(gSum(UTrans->field()) & up)/(time_.deltaTValue()*weight)
+      : 0;
 
     // stopAt writeNow moves Time's end time out of reach: then against the
     // one it had
@@ -189,6 +204,7 @@ bool Foam::functionObjects::bedMonitor::write()
             << token::TAB << time_.deltaTValue()
             << token::TAB << wall_
             << token::TAB << left_
+            << token::TAB << dragSupport_
             << endl;
     }
     return true;

@@ -32,8 +32,18 @@ Description
     solids fraction 1 - alpha exceeds 0.1, above the lowest point of the
     mesh, along -g; the Courant number is that of the gas flux
     (gasCourantNumber) over the step dt just taken; the time left is
-    extrapolated from the wall time of this run so far. After stopAt writeNow (a controlDict edit or the
-    stopAtWriteNow signal) the line says that the run is stopping.
+    extrapolated from the wall time of this run so far. After stopAt
+    writeNow (a controlDict edit or the stopAtWriteNow signal) the line
+    says that the run is stopping.
+
+    The last column, dragSupport, is the gas's force on the parcels over
+    the step (minus the cloud's momentum source UTrans over deltaT) along
+    up, over the parcels' weight m|g|: about 1 in a fluidized bed, less
+    where the bed rests on its bottom through the particle stress. At a
+    steady state it is also what the gas's pressure drop over the bed
+    should carry; where the solids fraction varies strongly from cell to
+    cell (parcels that fill a large share of a cell) the pressure drop falls
+    below it (validation/report/packing.md).
 
 Usage
     In system/controlDict:
@@ -92,6 +102,9 @@ class bedMonitor
         vector up_;
         scalar bottom_;
 
+        //- |g| (0 without gravity)
+        scalar gravity_;
+
         //- Wall clock since the start of this run
         clockTime clock_;
 
@@ -107,6 +120,7 @@ class bedMonitor
         scalar Co_;
         scalar wall_;
         scalar left_;
+        scalar dragSupport_;
 
 
 public:

@@ -112,7 +112,12 @@ Description
       stress on the walls, however large a parcel is against its cell (with
       interpolated corrections the sum was -0.64 of the bed weight at
       phi_1 0.5). In a uniform region it is the interpolated correction.
-      It needs the dual averaging (dual or dualCached).
+      It needs the dual averaging (dual or dualCached). A lone parcel
+      feels no force of its own deposit (with interpolated corrections a
+      parcel of half a cell pushes itself at 1500 g: tested). Not
+      recommended: measured against n_p = 1 on the reference bed it
+      suppressed the bubbling at every n_p, from n_p 8 on, and its parcels
+      are agitated (validation/report/packing.md).
 
     The correction acts in the mesh's solved directions only (a pseudo-2D
     bed has no motion across its depth; OpenFOAM's explicit model, kept
