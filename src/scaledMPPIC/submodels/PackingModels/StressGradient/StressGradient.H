@@ -115,9 +115,9 @@ Description
       It needs the dual averaging (dual or dualCached). A lone parcel
       feels no force of its own deposit (with interpolated corrections a
       parcel of half a cell pushes itself at 1500 g: tested). Not
-      recommended: measured against n_p = 1 on the reference bed it
-      suppressed the bubbling at every n_p, from n_p 8 on, and its parcels
-      are agitated (validation/report/packing.md).
+      recommended: on the reference bed it suppressed the bubbling at
+      every n_p, n_p 1 included, and its parcels are agitated
+      (validation/report/packing.md).
 
     The correction acts in the mesh's solved directions only (a pseudo-2D
     bed has no motion across its depth; OpenFOAM's explicit model, kept
