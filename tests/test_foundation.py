@@ -131,3 +131,53 @@ def test_parallel_metis_conserves_parcels_and_mass(tmp_path):
     for proc in ('processor0', 'processor1'):
         k, _ = fc.cloud_mass(os.path.join(case, proc, t))
         assert 0 < k < n
+
+
+@pytest.mark.quick
+def test_cached_tracking_geometry_is_bit_identical(tmp_path):
+    """trackingGeometry cached (the default) against recomputed (OpenFOAM's
+    rebuild from the mesh at every call): every gas and cloud field is the
+    same to the last bit after 0.05 s, in a bed whose parcels crossed cells
+    and tets; and the cached run says so in its log."""
+    cached = fc.make_bed(str(tmp_path/'cached'), end_time=0.05,
+                         cloud={'subModels/scalingModel': 'similarity'})
+    recomputed = str(tmp_path/'recomputed')
+    shutil.copytree(cached, recomputed)
+    fc.foam_set(recomputed, 'constant/cloudProperties',
+                'solution/trackingGeometry', 'recomputed')
+    _, out_c = fc.run(['scaledMPPICFoam'], cwd=cached, log='log.cached')
+    _, out_r = fc.run(['scaledMPPICFoam'], cwd=recomputed,
+                      log='log.recomputed')
+    assert re.search(r'Tracking geometry: cached, \d+ tets', out_c)
+    assert 'Tracking geometry: recomputed' in out_r
+    t = fc.latest_time(cached)
+    assert t == fc.latest_time(recomputed) and float(t) > 0
+    diffs = compare_runs(cached, recomputed, t)
+    print(diffs)
+    assert all(d == 0 for d in diffs.values()), diffs
+    # the parcels moved, many by more than the tets' size (cells of 1 cm)
+    lag = os.path.join(t, 'lagrangian', 'kinematicCloud')
+    p0 = fc.read_positions(os.path.join(
+        cached, 'constant', 'kinematicCloudPositions'))
+    p1 = fc.read_positions(os.path.join(cached, lag, 'positions'))
+    moved = sum(1 for a, b in zip(p0, p1)
+                if math.dist(a[:3], b[:3]) > 1e-3)
+    print('parcels moved by more than 1 mm:', moved, 'of', len(p1))
+    assert moved > 100
+
+
+@pytest.mark.quick
+def test_unknown_tracking_geometry_is_refused(tmp_path):
+    """A misspelt trackingGeometry stops the run before the first step with
+    an error naming the keyword, the file and the allowed values."""
+    case = fc.make_bed(str(tmp_path/'bad'), end_time=0.002)
+    fc.foam_set(case, 'constant/cloudProperties',
+                'solution/trackingGeometry', 'cache')
+    rc, out = fc.run(['scaledMPPICFoam'], cwd=case, check=False, timeout=120)
+    err = out[out.find('FOAM FATAL'):]
+    print(err[:700])
+    assert rc != 0 and 'FOAM FATAL IO ERROR' in err
+    assert re.search(r'trackingGeometry cache \(solution dictionary of '
+                     r'\S*CloudProperties\)', err)
+    assert 'allowed: cached' in err and 'recomputed' in err
+    assert not os.path.exists(os.path.join(case, '0.0002'))

@@ -24,7 +24,16 @@ def make_case(dest, n_p, steps):
     # the same work for all: what the stock solver has (ours then switch to
     # the cached dual averaging, which gives the same results)
     fc.stock_compatible(case)
+    # the CPU time of every step, for stock and ours (OpenFOAM's timeInfo)
+    fc.add_time_info(case)
     return case
+
+
+def loop_cpu_ms_per_step(case):
+    """CPU milliseconds per step of the time loop: timeInfo's cpuTime from
+    the end of the first step (which injects the bed) to the last."""
+    cpu = fc.read_dat(case, 'timeInfo')['cpuTime']
+    return 1e3*(cpu[-1] - cpu[0])/(len(cpu) - 1)
 
 
 def timed_run(case, cmd):
@@ -39,16 +48,29 @@ def timed_run(case, cmd):
     return wall, int(p.stderr.strip().split()[-1])
 
 
+# Our variants: (scaling model, tracking geometry); 'recomputed' is ours
+# with OpenFOAM's tracking geometry, rebuilt from the mesh at every call
+VARIANTS = {'none': ('none', 'cached'), 'similarity': ('similarity', 'cached'),
+            'recomputed': ('none', 'recomputed')}
+
+
+def tracking_mode(name):
+    """What the tracking of a variant does: OpenFOAM's, or ours."""
+    return 'OpenFOAM' if name == 'stock' else VARIANTS[name][1]
+
+
 def variant(base, name, n_p, steps, tmp):
     """A copy of the base case for the solver variant name: stock (the
-    stock MPPICFoam) or a scaling model of ours."""
+    stock MPPICFoam) or one of VARIANTS of ours."""
     d = os.path.join(tmp, '%s-%d' % (name, n_p))
     if not os.path.exists(d):
         shutil.copytree(base, d)
         cp = os.path.join(d, 'constant', 'cloudProperties')
         if name != 'stock':
+            model, geometry = VARIANTS[name]
             fc.foam_set(d, cp, 'solution/averagingMethod', 'dualCached')
-            fc.foam_set(d, cp, 'subModels/scalingModel', name)
+            fc.foam_set(d, cp, 'solution/trackingGeometry', geometry)
+            fc.foam_set(d, cp, 'subModels/scalingModel', model)
             # ours as a user runs it: with the guard and the progress line
             fc.add_function(d, 'bedMonitor', 'bedMonitor')
             fc.add_function(d, 'divergenceGuard', 'divergenceGuard')

@@ -61,19 +61,28 @@ def foam_set(case, dict_path, entry, value):
         cwd=case)
 
 
-def add_function(case, name, type_name, entries=''):
-    """Add one of our function objects (libscaledMPPICFunctionObjects) to
-    the functions of system/controlDict, first among them."""
+def add_function(case, name, type_name, entries='',
+                 lib='libscaledMPPICFunctionObjects.so'):
+    """Add a function object (by default one of ours, from lib) to the
+    functions of system/controlDict, first among them."""
     path = os.path.join(case, 'system', 'controlDict')
     text = open(path).read()
-    body = ('%s { type %s; libs ("libscaledMPPICFunctionObjects.so"); %s }'
-            % (name, type_name, entries))
+    body = ('%s { type %s; libs ("%s"); %s }'
+            % (name, type_name, lib, entries))
     m = re.search(r'^functions\s*\{', text, re.M)
     if m:
         text = text[:m.end()] + '\n    ' + body + '\n' + text[m.end():]
     else:
         text += '\nfunctions\n{\n    %s\n}\n' % body
     open(path, 'w').write(text)
+
+
+def add_time_info(case):
+    """OpenFOAM's timeInfo function object (the CPU and clock time of every
+    step, postProcessing/timeInfo): what the cost figures read."""
+    add_function(case, 'timeInfo', 'timeInfo',
+                 'writeControl timeStep; writeInterval 1;',
+                 lib='libutilityFunctionObjects.so')
 
 
 def foam_remove(case, dict_path, entry):

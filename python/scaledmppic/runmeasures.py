@@ -140,6 +140,32 @@ def pressure_statistics(t, p, t0, t1, blocks=BLOCKS, dt=1e-3):
             [float(np.std(x)) for x in parts], block_f)
 
 
+def peak_power_share(t, p, t0, t1, halfwidth=0.75, low=0.25, high=20.0,
+                     dt=1e-3):
+    """(dominant frequency, share of the power within halfwidth Hz of it):
+    the inlet pressure over [t0, t1] resampled onto dt, one Hann-windowed
+    periodogram, powers between low and high Hz. A periodic regime (bands,
+    slugs) puts most of its power into the peak; bubbling spreads it."""
+    grid = np.arange(t0, t1, dt)
+    if len(grid) < 64:
+        raise ValueError('too few pressure samples for a spectrum')
+    q = np.interp(grid, t, p)
+    q = q - q.mean()
+    freqs = np.fft.rfftfreq(len(q), dt)
+    s = np.abs(np.fft.rfft(q*np.hanning(len(q))))**2
+    band = (freqs >= low) & (freqs <= high)
+    f0 = peak_frequency(freqs, np.where(band, s, 0.0), low)
+    near = band & (np.abs(freqs - f0) <= halfwidth)
+    return f0, float(s[near].sum()/max(s[band].sum(), 1e-300))
+
+
+def gas_density(case):
+    """rho of the gas (constant/transportProperties): the solver's p is
+    kinematic, p/rho."""
+    text = open(os.path.join(case, 'constant', 'transportProperties')).read()
+    return float(re.search(r'rho\.\w+\s+([-+0-9.eE]+)\s*;', text).group(1))
+
+
 def packing_limit(case):
     """alphaPacked of the particle stress model of the case's packing model
     (<packingModel>Coeffs of constant/cloudProperties; 0.6 if none)."""

@@ -43,3 +43,55 @@ def test_profile_phases_of_synthetic_stacks():
     # malloc (averaging) and free (other): both in the time loop
     assert alloc == 2
     assert not P.is_allocation(['Foam::mallocWrapper'])
+
+
+def test_parcel_loop_split_of_synthetic_stacks():
+    """The parcel loop's split (profiling.parcel_loop_split): by the leaf
+    frame (the tet geometry inside the tracking and outside it, the face-hit
+    arithmetic, interpolation, forces, the loop's own code) and by pass (the
+    MPPICParcel::move call site with the force samples is the motion)."""
+    P = profiling
+    kin = 'Foam::KinematicParcel<Foam::particle>::move<X>'
+    mp = 'Foam::MPPICParcel<Foam::KinematicParcel<Foam::particle> >::move<X>'
+    cloud = 'Foam::Cloud<X>::move<X>'
+
+    def sample(leaf, site, *between):
+        frames = [leaf] + list(between) + [kin, mp, cloud]
+        addr = ['1'] * len(frames)
+        addr[len(frames) - 2] = site          # the MPPICParcel::move frame
+        return '\n'.join('%s %s' % (a, f) for a, f in zip(addr, frames))
+
+    text = '\n\n'.join([
+        # the motion pass (call site 'a'): forces, geometry in the tracking
+        sample('Foam::ParticleForceList<X>::calcCoupled', 'a'),
+        sample('Foam::ParticleForceList<X>::calcCoupled', 'a'),
+        sample('Foam::tetIndices::faceTriIs', 'a',
+               'Foam::particle::stationaryTetReverseTransform',
+               'Foam::particle::trackToStationaryTri'),
+        # the correction pass (site 'b'): position() outside the tracking,
+        # the face-hit arithmetic, an interpolation, the loop itself
+        sample('Foam::particle::position', 'b'),
+        sample('Foam::particle::trackToStationaryTri', 'b'),
+        sample('Foam::interpolationCellPoint<Foam::Vector<double> >'
+               '::interpolate', 'b',
+               'Foam::KinematicParcel<Foam::particle>::setCellValues<X>'),
+        sample(kin, 'b'),
+        # a pass that does not track: MPPICParcel::move alone
+        '1 Foam::PackingModels::Explicit<X>::velocityCorrection\n2 ' + mp
+        + '\n3 ' + cloud,
+        # not the parcel loop: the gas solve
+        '1 Foam::GAMGSolver::solve\n2 main',
+    ])
+    parts, passes = P.parcel_loop_split(
+        P.parse_perf_script(text, addresses=True))
+    assert parts['forces'] == 2
+    assert parts['tet geometry and transforms (in the tracking)'] == 1
+    assert parts['tet geometry and transforms (position() and other calls)'] \
+        == 1
+    assert parts['face-hit arithmetic'] == 1
+    assert parts['interpolation'] == 1
+    assert parts['loop overhead'] == 1
+    assert parts['packing and averaging'] == 1
+    assert sum(parts.values()) == 8
+    assert passes == {'motion pass': 3, 'correction pass': 4,
+                      'no-track passes': 1}

@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "CachedDual.H"
+#include "particleTetCache.H"
 #include "coupledPointPatchField.H"
 
 // * * * * * * * * * * * * * * * Local Data  * * * * * * * * * * * * * * * //
@@ -100,7 +101,7 @@ void Foam::AveragingMethods::CachedDual<Type>::add
     const Type& value
 )
 {
-    const triFace triIs(tetIs.faceTriIs(this->mesh_));
+    const triFace triIs(particleTetCache::faceTriIs(this->mesh_, tetIs));
 
     dataCell_[tetIs.cell()] +=
         coordinates[0]*value/(0.25*volumeCell_[tetIs.cell()]);
@@ -120,7 +121,7 @@ Type Foam::AveragingMethods::CachedDual<Type>::interpolate
     const tetIndices& tetIs
 ) const
 {
-    const triFace triIs(tetIs.faceTriIs(this->mesh_));
+    const triFace triIs(particleTetCache::faceTriIs(this->mesh_, tetIs));
 
     return
         coordinates[0]*dataCell_[tetIs.cell()]
@@ -138,7 +139,7 @@ Foam::AveragingMethods::CachedDual<Type>::interpolateGrad
     const tetIndices& tetIs
 ) const
 {
-    const triFace triIs(tetIs.faceTriIs(this->mesh_));
+    const triFace triIs(particleTetCache::faceTriIs(this->mesh_, tetIs));
     const label celli(tetIs.cell());
     const pointField& points = this->mesh_.points();
     const vector& c = this->mesh_.C()[celli];

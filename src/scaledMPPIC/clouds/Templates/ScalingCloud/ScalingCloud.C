@@ -69,6 +69,39 @@ void Foam::ScalingCloud<CloudType>::checkProperties() const
 }
 
 
+template<class CloudType>
+void Foam::ScalingCloud<CloudType>::selectTrackingGeometry()
+{
+    const dictionary& dict = this->solution().dict();
+    const word geometry =
+        dict.getOrDefault<word>("trackingGeometry", "cached");
+
+    if (geometry == "recomputed")
+    {
+        Info<< "    Tracking geometry: recomputed from the mesh at every call"
+            << " (OpenFOAM's)" << endl;
+    }
+    else if (geometry == "cached")
+    {
+        tetCache_.reset(new particleTetCache(this->mesh()));
+        tetCache_->activate();
+        Info<< "    Tracking geometry: cached, "
+            << returnReduce(tetCache_->size(), sumOp<label>()) << " tets, "
+            << returnReduce(tetCache_->bytes(), sumOp<label>())/1048576.0
+            << " MiB" << endl;
+    }
+    else
+    {
+        FatalIOErrorInFunction(dict)
+            << "trackingGeometry " << geometry << " (solution dictionary of "
+            << this->particleProperties().name() << "): unknown; allowed:"
+            << " cached (the tet transforms computed once, the default) or"
+            << " recomputed (from the mesh at every call)"
+            << exit(FatalIOError);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 template<class CloudType>
@@ -99,6 +132,8 @@ Foam::ScalingCloud<CloudType>::ScalingCloud
     scalingReported_(false)
 {
     checkProperties();
+
+    selectTrackingGeometry();
 
     // The mass through the case's escape patches, for the divergence guard
     this->functions().append(new EscapeAccounting<CloudType>(*this));

@@ -61,6 +61,7 @@ SourceFiles
 #include "volFields.H"
 #include "ScalingModel.H"
 #include "SolidsFractionModel.H"
+#include "particleTetCache.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -92,8 +93,15 @@ class ScalingCloud
         //- Whether the parcel scaling has been reported
         bool scalingReported_;
 
+        //- The tet transforms the parcels track with (solution
+        //  trackingGeometry cached), or nullptr (recomputed, OpenFOAM's)
+        autoPtr<particleTetCache> tetCache_;
+
 
     // Private Member Functions
+
+        //- Read solution/trackingGeometry and build the tet cache for it
+        void selectTrackingGeometry();
 
         //- Reject inputs that OpenFOAM would run on with (or crash with a
         //  floating-point trap on): rho0 <= 0, alphaMax outside (0, 1],
