@@ -10,6 +10,7 @@ import json
 import math
 import os
 import shutil
+import subprocess
 import sys
 
 import numpy as np
@@ -173,3 +174,21 @@ def test_bed1_quick_bubbles(tmp_path):
           % (support, pressure))
     assert len(t) > 1000 and abs(support - 1) < 0.1
     assert abs(pressure - support) < 0.06
+
+
+@pytest.mark.quick
+@pytest.mark.parametrize('bed', ['bubblingBed1', 'bubblingBed2',
+                                 'referenceBed'])
+def test_allrun_works_from_sh_without_the_environment(bed):
+    """A tutorial's ./Allrun (a /bin/sh script) run by sh with no OpenFOAM
+    environment sourced reruns itself under bash and sources ours: -help
+    prints its options (it failed with "Bad substitution")."""
+    env = {'PATH': '/usr/bin:/bin', 'HOME': os.environ.get('HOME', '/root')}
+    p = subprocess.run(['sh', os.path.join(fc.TUTORIALS, bed, 'Allrun'),
+                        '-help'], env=env, stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, universal_newlines=True,
+                       timeout=120)
+    print(p.stdout[:800])
+    assert p.returncode == 0, p.stdout
+    assert 'Bad substitution' not in p.stdout
+    assert '-np N' in p.stdout and '-endTime T' in p.stdout
