@@ -5,6 +5,8 @@
     \\  /    A nd           |
      \\/     M anipulation  |
 -------------------------------------------------------------------------------
+    Copyright (C) 2013-2016 OpenFOAM Foundation
+-------------------------------------------------------------------------------
 License
     This file is part of scaledMPPICFoam, built on OpenFOAM.
 
@@ -12,6 +14,10 @@ License
     it under the terms of the GNU General Public License as published by the
     Free Software Foundation, either version 3 of the License, or (at your
     option) any later version. See the file LICENSE.
+
+    It follows OpenFOAM's Explicit packing model
+    (src/lagrangian/intermediate/submodels/MPPIC/PackingModels/Explicit),
+    whose notice is kept above.
 
 Class
     Foam::PackingModels::ScaledExplicit
