@@ -233,6 +233,9 @@ def read_dat_parts(case, name):
                     rows.append([float(x) for x in line.split()])
             if names is None:
                 continue
+            # a run killed while writing leaves a short last row: drop it
+            if rows and len(rows[-1]) < len(names):
+                rows.pop()
             cols = {k: [r[i] for r in rows] for i, k in enumerate(names)}
             parts.append(cols)
     return parts

@@ -28,6 +28,18 @@ def rows(times, wall0=0.0):
                    for i, t in enumerate(times))
 
 
+def test_a_table_cut_off_in_its_last_row(tmp_path):
+    """A run killed while its function object wrote a row: the short last
+    row is dropped, the complete rows are read."""
+    case = str(tmp_path)
+    pp = os.path.join(case, 'postProcessing', 'bedMonitor')
+    write(os.path.join(pp, '0', 'bedMonitor.dat'),
+          HEADER + rows([0.1, 0.2]) + '0.3\t102\t0.')
+    table = foamio.read_dat(case, 'bedMonitor')
+    assert table['Time'] == [0.1, 0.2]
+    assert table['wallTime'] == [0, 1]
+
+
 def test_tables_of_a_continued_run(tmp_path):
     """A run to 0.4 s stopped, continued from its write at 0.2 s, and the
     continued part started twice from 0.2 (OpenFOAM then names the second
