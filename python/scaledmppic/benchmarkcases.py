@@ -29,11 +29,19 @@ def make_case(dest, n_p, steps):
     return case
 
 
+def time_loop_cpu(case):
+    """The time loop's (CPU seconds, simulated seconds, steps): timeInfo's
+    cpuTime and Time from the end of the first step (which injects the
+    bed) to the last."""
+    tab = fc.read_dat(case, 'timeInfo')
+    cpu, t = tab['cpuTime'], tab['Time']
+    return cpu[-1] - cpu[0], t[-1] - t[0], len(t) - 1
+
+
 def loop_cpu_ms_per_step(case):
-    """CPU milliseconds per step of the time loop: timeInfo's cpuTime from
-    the end of the first step (which injects the bed) to the last."""
-    cpu = fc.read_dat(case, 'timeInfo')['cpuTime']
-    return 1e3*(cpu[-1] - cpu[0])/(len(cpu) - 1)
+    """CPU milliseconds per step of the time loop (time_loop_cpu)."""
+    cpu, _, steps = time_loop_cpu(case)
+    return 1e3*cpu/steps
 
 
 def timed_run(case, cmd):

@@ -241,6 +241,23 @@ def read_dat_parts(case, name):
     return parts
 
 
+def cumulative_over_parts(case, name, column):
+    """(total, simulated seconds) of a cumulative column of a function
+    object's table (timeInfo's cpuTime, bedMonitor's wallTime) over a run's
+    parts: each part counts from zero, so its last figure counts once; the
+    simulated seconds are those of the parts that have the column (a part
+    starts one step before its first row)."""
+    total = simulated = 0.0
+    for part in read_dat_parts(case, name):
+        t = part.get('Time', [])
+        if not part.get(column):
+            continue
+        total += part[column][-1]
+        if len(t) > 1:
+            simulated += t[-1] - (t[0] - (t[1] - t[0]))
+    return total, simulated
+
+
 def read_dat(case, name):
     """The rows of all run parts of read_dat_parts joined into one table,
     a later part replacing the rows from its start time on."""

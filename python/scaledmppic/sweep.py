@@ -38,7 +38,7 @@ import numpy as np
 from . import bedstats
 from . import deviation as dv
 from . import runmeasures
-from .foamio import (case_setting, time_dirs,
+from .foamio import (case_setting, time_dirs, cumulative_over_parts,
                     dict_number, read_dat_parts, read_verdict)
 
 from . import ROOT
@@ -519,7 +519,8 @@ def solver_cost(case):
     time reached."""
     parts = [p for p in read_dat_parts(case, 'bedMonitor') if p.get('Time')]
     return dict(parcels=int(parts[0]['parcels'][0]) if parts else 0,
-                wall_s=float(sum(p['wallTime'][-1] for p in parts)),
+                wall_s=float(cumulative_over_parts(case, 'bedMonitor',
+                                                   'wallTime')[0]),
                 steps=sum(len(p['Time']) for p in parts),
                 last_time=float(parts[-1]['Time'][-1]) if parts else 0.0)
 
