@@ -6,6 +6,7 @@
 import csv
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -15,6 +16,7 @@ from .. import runmeasures as rm
 from ..foamio import (read_dat, cumulative_over_parts,
                                 read_internal, time_dirs, case_setting)
 from .. import ROOT
+from ..commands import UsageError
 
 HERE = os.path.join(ROOT, 'validation')
 
@@ -30,42 +32,117 @@ ISOTROPY = '''    isotropyModel   stochastic;
     }'''
 
 
-def isotropy(case):
-    path = os.path.join(case, 'constant', 'cloudProperties')
+# OpenFOAM's injectionChannel tutorial (MPPICFoam): its damping model
+DAMPING = '''    dampingModel    relaxation;
+    relaxationCoeffs
+    {
+        timeScaleModel
+        {
+            type        nonEquilibrium;
+            alphaPacked 0.58;
+            e           0.9;
+        }
+    }'''
+
+
+def replace_once(path, old, new):
+    """path's text with old replaced by new (exit naming both when old is
+    not there: the case is not the tutorial this candidate edits)."""
     text = open(path).read()
-    old = '    isotropyModel   none;'
     if old not in text:
         sys.exit('lateralSeeding: no "%s" in %s' % (old.strip(), path))
-    open(path, 'w').write(text.replace(old, ISOTROPY, 1))
+    open(path, 'w').write(text.replace(old, new, 1))
+
+
+def isotropy(case):
+    replace_once(os.path.join(case, 'constant', 'cloudProperties'),
+                 '    isotropyModel   none;', ISOTROPY)
+
+
+def isotropy_damping(case):
+    isotropy(case)
+    replace_once(os.path.join(case, 'constant', 'cloudProperties'),
+                 '    dampingModel    none;', DAMPING)
+
+
+def wall_friction(case, e=0.97, mu=0.09):
+    """The side walls' rebound of OpenFOAM's Goldschmidt and cyclone
+    tutorials (e 0.97, mu 0.09) instead of the elastic, frictionless one."""
+    replace_once(os.path.join(case, 'constant', 'cloudProperties'),
+                 'walls   { type rebound; e 1; mu 0; }',
+                 'walls   { type rebound; e %g; mu %g; }' % (e, mu))
+
+
+def set_inlet(case, factors):
+    """Each inlet face's velocity: the tutorial's mean times its factor
+    (the factors' mean is 1, so the gas flow is the tutorial's)."""
+    path = os.path.join(case, '0.orig', 'U.air')
+    u = case_setting(case, 'inletVelocity')
+    values = ' '.join('(0 %.6f 0)' % (u*x) for x in factors)
+    replace_once(path, 'value           uniform (0 $inletVelocity 0);',
+                 'value           nonuniform List<vector> %d(%s);'
+                 % (len(factors), values))
 
 
 def inlet_profile(case, amplitude=0.2, seed=1):
-    path = os.path.join(case, '0.orig', 'U.air')
-    text = open(path).read()
-    old = 'value           uniform (0 $inletVelocity 0);'
-    if old not in text:
-        sys.exit('lateralSeeding: no uniform inlet value in %s' % path)
     n = int(case_setting(case, 'nx'))
-    u = case_setting(case, 'inletVelocity')
     f = 1 + amplitude*np.random.default_rng(seed).uniform(-1, 1, n)
-    f /= f.mean()
-    values = ' '.join('(0 %.6f 0)' % (u*x) for x in f)
-    open(path, 'w').write(text.replace(
-        old, 'value           nonuniform List<vector> %d(%s);' % (n, values)))
+    set_inlet(case, f/f.mean())
+
+
+def orifice_factors(n, pitch=3):
+    """A perforated plate on the grid: every pitch-th face, from the
+    middle face outwards, carries the gas at pitch times the mean, the
+    faces between are closed. Symmetric about the middle when n is odd."""
+    middle = n//2
+    f = np.array([float(abs(i - middle) % pitch == 0) for i in range(n)])
+    return f/f.mean()
+
+
+def orifices(case):
+    set_inlet(case, orifice_factors(int(case_setting(case, 'nx'))))
+
+
+def set_settings(case, **values):
+    """Every line "key value;" of system/caseSettings (the top level and
+    the variants) set to the new value (exit naming the key when absent)."""
+    path = os.path.join(case, 'system', 'caseSettings')
+    text = open(path).read()
+    for key, value in values.items():
+        text, n = re.subn(r'(?m)^(\s*%s\s+)[^;\s]+;' % key,
+                          lambda m: '%s%s;' % (m.group(1), value), text)
+        if n == 0:
+            sys.exit('lateralSeeding: no "%s" in %s' % (key, path))
+    open(path, 'w').write(text)
+
+
+def fast_gas(case):
+    """The inlet at 1.5 m/s: 3.0 U_mf (U_mf 0.49 m/s) instead of 2.0."""
+    set_settings(case, inletVelocity=1.5)
+
+
+def wide_bed(case):
+    """The bed 0.2 m wide (40 cells of 5 mm) instead of 0.105 m (21), at
+    the same static height 0.06 m: 184 000 particles, aspect 0.3
+    instead of 0.57."""
+    set_settings(case, width=0.2, nx=40)
 
 
 CANDIDATES = {'tutorial': None, 'isotropy': isotropy,
-              'inletProfile': inlet_profile}
+              'inletProfile': inlet_profile, 'orifices': orifices,
+              'wallFriction': wall_friction,
+              'isotropyDamping': isotropy_damping, 'fastGas': fast_gas,
+              'wideBed': wide_bed}
 
 
-def make_and_run(case, candidate, end_time):
-    """The tutorial at n_p 1 with the candidate's change, run to end_time
-    by its Allrun (OpenFOAM's timeInfo added for the CPU time); a case run
+def make_and_run(case, candidate, end_time, source):
+    """A copy of source (the tutorial) at n_p 1 with the candidate's
+    change, run to end_time by its Allrun (OpenFOAM's timeInfo added for the CPU time); a case run
     to an earlier time is continued from its last written time; nothing to
     do when the case has reached end_time."""
     fresh = not os.path.isdir(case)
     if fresh:
-        shutil.copytree(os.path.join(ROOT, 'tutorials', 'referenceBed'), case)
+        shutil.copytree(source, case)
         if CANDIDATES[candidate]:
             CANDIDATES[candidate](case)
         fc.add_time_info(case)
@@ -137,6 +214,17 @@ def snapshot_grid(case, t0, n=12):
 
 def run(a):
     """validation/lateralSeeding: what the command does with its options a."""
+    tutorial = os.path.join(ROOT, 'tutorials', 'referenceBed')
+    if not os.path.isfile(os.path.join(a.case, 'Allrun')):
+        raise UsageError('-case %s: not a case with an Allrun (a copy of '
+                         'tutorials/referenceBed)' % a.case)
+    same = os.path.realpath(a.case) == os.path.realpath(tutorial)
+    for option, value, default in (
+            ('-out', a.out, os.path.join(HERE, 'report', 'lateral-seeding')),
+            ('-runs', a.runs, os.path.join(HERE, 'runs', 'lateral-seeding'))):
+        if not same and os.path.realpath(value) == os.path.realpath(default):
+            raise UsageError('-case %s needs its own %s: the default holds '
+                             'the tutorial\'s' % (a.case, option))
     kept = os.path.join(a.out, 'runs')
     os.makedirs(kept, exist_ok=True)
     results = {}
@@ -149,7 +237,7 @@ def run(a):
         if a.reportOnly:
             continue
         case = os.path.join(a.runs, c)
-        make_and_run(case, c, a.time)
+        make_and_run(case, c, a.time, a.case)
         r = measure(case, a.t0, a.time)
         r['candidate'] = c
         os.makedirs(os.path.dirname(res), exist_ok=True)
@@ -211,9 +299,9 @@ def plots(a, results):
             ax.set_xticks([])
             ax.set_yticks([])
         row[0].set_ylabel(c, fontsize=9)
-    fig.suptitle('eps_s, reference bed at n_p 1, snapshots 0.05 s apart '
+    fig.suptitle('eps_s, %s at n_p 1, snapshots 0.05 s apart '
                  '(lower 0.15 m), the end of the window %g-%g s'
-                 % (a.t0, a.time))
+                 % (os.path.basename(os.path.realpath(a.case)), a.t0, a.time))
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, 'snapshots-%s.png'
                              % window_name(a.t0, a.time)), dpi=90)
