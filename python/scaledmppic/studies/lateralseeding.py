@@ -6,12 +6,12 @@
 import csv
 import json
 import os
-import re
 import shutil
 import subprocess
 import sys
 import numpy as np
 from .. import foamcase as fc
+from .. import modelsets as ms
 from .. import runmeasures as rm
 from ..foamio import (read_dat, cumulative_over_parts,
                                 read_internal, time_dirs, case_setting)
@@ -20,119 +20,11 @@ from ..commands import UsageError
 
 HERE = os.path.join(ROOT, 'validation')
 
-ISOTROPY = '''    isotropyModel   stochastic;
-    stochasticCoeffs
-    {
-        timeScaleModel
-        {
-            type        isotropic;
-            alphaPacked 0.65;
-            e           0.9;
-        }
-    }'''
-
-
-# OpenFOAM's injectionChannel tutorial (MPPICFoam): its damping model
-DAMPING = '''    dampingModel    relaxation;
-    relaxationCoeffs
-    {
-        timeScaleModel
-        {
-            type        nonEquilibrium;
-            alphaPacked 0.58;
-            e           0.9;
-        }
-    }'''
-
-
-def replace_once(path, old, new):
-    """path's text with old replaced by new (exit naming both when old is
-    not there: the case is not the tutorial this candidate edits)."""
-    text = open(path).read()
-    if old not in text:
-        sys.exit('lateralSeeding: no "%s" in %s' % (old.strip(), path))
-    open(path, 'w').write(text.replace(old, new, 1))
-
-
-def isotropy(case):
-    replace_once(os.path.join(case, 'constant', 'cloudProperties'),
-                 '    isotropyModel   none;', ISOTROPY)
-
-
-def isotropy_damping(case):
-    isotropy(case)
-    replace_once(os.path.join(case, 'constant', 'cloudProperties'),
-                 '    dampingModel    none;', DAMPING)
-
-
-def wall_friction(case, e=0.97, mu=0.09):
-    """The side walls' rebound of OpenFOAM's Goldschmidt and cyclone
-    tutorials (e 0.97, mu 0.09) instead of the elastic, frictionless one."""
-    replace_once(os.path.join(case, 'constant', 'cloudProperties'),
-                 'walls   { type rebound; e 1; mu 0; }',
-                 'walls   { type rebound; e %g; mu %g; }' % (e, mu))
-
-
-def set_inlet(case, factors):
-    """Each inlet face's velocity: the tutorial's mean times its factor
-    (the factors' mean is 1, so the gas flow is the tutorial's)."""
-    path = os.path.join(case, '0.orig', 'U.air')
-    u = case_setting(case, 'inletVelocity')
-    values = ' '.join('(0 %.6f 0)' % (u*x) for x in factors)
-    replace_once(path, 'value           uniform (0 $inletVelocity 0);',
-                 'value           nonuniform List<vector> %d(%s);'
-                 % (len(factors), values))
-
-
-def inlet_profile(case, amplitude=0.2, seed=1):
-    n = int(case_setting(case, 'nx'))
-    f = 1 + amplitude*np.random.default_rng(seed).uniform(-1, 1, n)
-    set_inlet(case, f/f.mean())
-
-
-def orifice_factors(n, pitch=3):
-    """A perforated plate on the grid: every pitch-th face, from the
-    middle face outwards, carries the gas at pitch times the mean, the
-    faces between are closed. Symmetric about the middle when n is odd."""
-    middle = n//2
-    f = np.array([float(abs(i - middle) % pitch == 0) for i in range(n)])
-    return f/f.mean()
-
-
-def orifices(case):
-    set_inlet(case, orifice_factors(int(case_setting(case, 'nx'))))
-
-
-def set_settings(case, **values):
-    """Every line "key value;" of system/caseSettings (the top level and
-    the variants) set to the new value (exit naming the key when absent)."""
-    path = os.path.join(case, 'system', 'caseSettings')
-    text = open(path).read()
-    for key, value in values.items():
-        text, n = re.subn(r'(?m)^(\s*%s\s+)[^;\s]+;' % key,
-                          lambda m: '%s%s;' % (m.group(1), value), text)
-        if n == 0:
-            sys.exit('lateralSeeding: no "%s" in %s' % (key, path))
-    open(path, 'w').write(text)
-
-
-def fast_gas(case):
-    """The inlet at 1.5 m/s: 3.0 U_mf (U_mf 0.49 m/s) instead of 2.0."""
-    set_settings(case, inletVelocity=1.5)
-
-
-def wide_bed(case):
-    """The bed 0.2 m wide (40 cells of 5 mm) instead of 0.105 m (21), at
-    the same static height 0.06 m: 184 000 particles, aspect 0.3
-    instead of 0.57."""
-    set_settings(case, width=0.2, nx=40)
-
-
-CANDIDATES = {'tutorial': None, 'isotropy': isotropy,
-              'inletProfile': inlet_profile, 'orifices': orifices,
-              'wallFriction': wall_friction,
-              'isotropyDamping': isotropy_damping, 'fastGas': fast_gas,
-              'wideBed': wide_bed}
+CANDIDATES = {'tutorial': None, 'isotropy': ms.isotropy,
+              'inletProfile': ms.inlet_profile, 'orifices': ms.orifices,
+              'wallFriction': ms.wall_friction,
+              'isotropyDamping': ms.isotropy_damping, 'fastGas': ms.fast_gas,
+              'wideBed': ms.wide_bed}
 
 
 def make_and_run(case, candidate, end_time, source):
@@ -274,7 +166,10 @@ def run(a):
                                 r['pressure_rms_Pa'],
                                 r['pressure_frequency_Hz'],
                                 r['pressure_peak_share']))
-    plots(a, results)
+    # the window's charts show every candidate kept for it, not only the
+    # ones of this call
+    plots(a, {r['candidate']: r for r in every
+              if abs(r['from_s'] - a.t0) < 1e-9 and abs(r['to_s'] - a.time) < 1e-9})
 
 
 def plots(a, results):

@@ -1,7 +1,8 @@
 # -----------------------------------------------------------------------------
-# validation/lateralSeeding's candidates: each changes one thing of a copy of
-# tutorials/referenceBed, keeps the gas flow, and stops with a message when
-# the case is not the tutorial it edits.
+# The model sets the bed-physics studies compare (scaledmppic.modelsets, for
+# validation/lateralSeeding and validation/coalescenceStudy): each changes
+# one thing of a copy of a tutorial, keeps the gas flow, and stops with a
+# message naming the file when the case is not the tutorial it edits.
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
 import os
@@ -12,9 +13,11 @@ import numpy as np
 import pytest
 
 from scaledmppic import ROOT
-from scaledmppic.studies import lateralseeding as ls
+from scaledmppic import modelsets as ms
+from scaledmppic.studies import lateralseeding
 
 TUTORIAL = os.path.join(ROOT, 'tutorials', 'referenceBed')
+BED1 = os.path.join(ROOT, 'tutorials', 'bubblingBed1')
 
 
 @pytest.fixture
@@ -38,7 +41,7 @@ def inlet_values(case):
 
 
 def test_orifices_close_two_faces_of_three_and_keep_the_flow(case):
-    ls.orifices(case)
+    ms.orifices(case)
     v = inlet_values(case)
     assert len(v) == 21
     assert np.isclose(v.mean(), 1.0)             # inletVelocity 1.0
@@ -49,28 +52,28 @@ def test_orifices_close_two_faces_of_three_and_keep_the_flow(case):
 
 
 def test_orifices_on_an_even_grid_keep_the_mean():
-    f = ls.orifice_factors(40)
+    f = ms.orifice_factors(40)
     assert np.isclose(f.mean(), 1.0)
     assert 20 in np.flatnonzero(f)               # the middle face is open
     assert set(np.diff(np.flatnonzero(f))) == {3}
 
 
 def test_the_inlet_profile_keeps_the_flow_within_its_amplitude(case):
-    ls.inlet_profile(case)
+    ms.inlet_profile(case)
     v = inlet_values(case)
     assert np.isclose(v.mean(), 1.0, atol=1e-6)
     assert 0.75 < v.min() < v.max() < 1.25 and v.std() > 0.05
 
 
 def test_wall_friction_changes_the_walls_only(case):
-    ls.wall_friction(case)
+    ms.wall_friction(case)
     t = text(case, 'constant', 'cloudProperties')
     assert 'walls   { type rebound; e 0.97; mu 0.09; }' in t
     assert 'inlet   { type rebound; e 1; mu 0; }' in t
 
 
 def test_isotropy_damping_adds_both_models(case):
-    ls.isotropy_damping(case)
+    ms.isotropy_damping(case)
     t = text(case, 'constant', 'cloudProperties')
     assert 'isotropyModel   stochastic;' in t
     assert 'dampingModel    relaxation;' in t
@@ -79,22 +82,59 @@ def test_isotropy_damping_adds_both_models(case):
 
 
 def test_a_case_that_is_not_the_tutorial_stops_with_the_file_named(case):
-    ls.isotropy(case)
+    ms.isotropy(case)
     with pytest.raises(SystemExit) as e:
-        ls.isotropy(case)                        # no "isotropyModel none" left
+        ms.isotropy(case)                        # no "isotropyModel none" left
     assert 'cloudProperties' in str(e.value)
     assert 'isotropyModel   none;' in str(e.value)
 
 
 def test_the_bed_candidates_set_every_variant_of_the_settings(case):
-    ls.wide_bed(case)
+    ms.wide_bed(case)
     t = text(case, 'system', 'caseSettings')
     assert len(re.findall(r'(?m)^\s*nx\s+40;', t)) == 2   # top and quick
     assert not re.search(r'(?m)^\s*nx\s+21;', t)
     assert re.search(r'(?m)^width\s+0.2;', t)
-    ls.fast_gas(case)
+    ms.fast_gas(case)
     assert re.search(r'(?m)^inletVelocity\s+1.5;',
                      text(case, 'system', 'caseSettings'))
     with pytest.raises(SystemExit) as e:
-        ls.set_settings(case, noSuchKey=1)
+        ms.set_settings(case, noSuchKey=1)
     assert 'noSuchKey' in str(e.value) and 'caseSettings' in str(e.value)
+
+
+@pytest.fixture
+def bed1(tmp_path):
+    c = tmp_path / 'bed1'
+    shutil.copytree(BED1, c)
+    return str(c)
+
+
+def test_explicit_isotropy_is_openfoams_goldschmidt_set(bed1):
+    ms.explicit_isotropy(bed1)
+    t = text(bed1, 'constant', 'cloudProperties')
+    assert 'packingModel    explicit;' in t
+    assert 'isotropyModel   stochastic;' in t
+    assert not re.search(r'alphaPacked\s+0\.6;', t)
+    assert len(re.findall(r'alphaPacked\s+0\.65;', t)) >= 4  # stresses + isotropy
+
+
+def test_the_averaging_and_solids_fraction_changes(bed1):
+    ms.cell_solids(bed1)
+    ms.basic_averaging(bed1)
+    t = text(bed1, 'constant', 'cloudProperties')
+    assert 'solidsFraction  cell;' in t and 'averagingMethod basic;' in t
+    with pytest.raises(SystemExit):
+        ms.cell_solids(bed1)                     # already changed
+
+
+def test_every_lateral_seeding_candidate_edits_the_reference_bed(tmp_path):
+    for name, change in lateralseeding.CANDIDATES.items():
+        c = tmp_path / name
+        shutil.copytree(TUTORIAL, c)
+        if change:
+            change(str(c))
+            changed = [f for f in ('constant/cloudProperties', '0.orig/U.air',
+                                   'system/caseSettings')
+                       if text(str(c), f) != text(TUTORIAL, f)]
+            assert changed, name

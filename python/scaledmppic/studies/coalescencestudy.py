@@ -1,0 +1,269 @@
+# -----------------------------------------------------------------------------
+# scaledmppic.studies.coalescencestudy: what validation/coalescenceStudy does
+# (its header lists the options and what it writes).
+# License: GPL-3.0-or-later (see LICENSE)
+# -----------------------------------------------------------------------------
+import csv
+import json
+import os
+import shutil
+import subprocess
+
+import numpy as np
+
+from .. import ROOT
+from .. import foamcase as fc
+from .. import modelsets as ms
+from .. import runmeasures as rm
+from ..commands import UsageError
+from ..foamio import case_setting, cumulative_over_parts, time_dirs
+from . import sweep
+
+HERE = os.path.join(ROOT, 'validation')
+HEIGHTS = (0.3, 0.5)        # m: the paper's core-annulus heights (Figs. 4-5)
+
+# candidate -> the change of the tutorial (None: as shipped)
+CANDIDATES = {
+    'tutorial': None,
+    'isotropy': ms.isotropy,
+    'isotropyDamping': ms.isotropy_damping,
+    'explicitIsotropy': ms.explicit_isotropy,
+    'cellSolids': ms.cell_solids,
+    'basicAveraging': ms.basic_averaging,
+    'alphaPacked': ms.alpha_packed,
+    'wallFriction': ms.wall_friction,
+}
+
+SUMMARY = ['case', 'candidate', 'grid', 'n_p', 'method', 'window_s',
+           'bubble_d_by_band', 'central_share', 'core_vp_03', 'core_vp_03_err',
+           'wall_vp_03', 'wall_vp_03_err', 'core_vp_05', 'core_vp_05_err',
+           'wall_vp_05', 'wall_vp_05_err', 'bed_height', 'p_rms',
+           'cpu_s_per_sim_s',
+           # beyond the columns asked: what the verdicts rest on
+           'bubbling', 'bubbles_by_band', 'growth_ratio', 'growth_confidence',
+           'grows', 'darton_by_band', 'core_annulus_03', 'core_annulus_05',
+           'bed_height_error', 'p_rms_error', 'stats_s']
+
+
+class Case:
+    """One candidate's run: a copy of the bed's tutorial with the change,
+    run with coarse writes to the fine window, then continued with fine
+    writes (the snapshots the bubble tracking pairs) to the end."""
+
+    def __init__(self, a, candidate):
+        self.a, self.candidate = a, candidate
+        self.name = '%s-%s-np%d-%s' % (sweep.bed_tag(a.bed), a.variant,
+                                       a.np, candidate)
+        self.case = os.path.join(a.runs, self.name)
+        self.kept = os.path.join(a.out, 'runs', self.name, 'result.json')
+        self.fine_from = a.time - a.window
+
+    def result(self):
+        if os.path.exists(self.kept):
+            return json.load(open(self.kept))
+        return None
+
+    def _set(self, end, interval):
+        for key, value in (('endTime', end), ('writeInterval', interval)):
+            fc.foam_set(self.case, 'system/caseSettings', key, value)
+
+    def run(self):
+        """Make the case (or continue it from its last written time) and
+        run it to the end."""
+        a = self.a
+        if not os.path.isdir(self.case) or not [
+                t for t in time_dirs(self.case) if float(t) > 0]:
+            shutil.rmtree(self.case, ignore_errors=True)
+            shutil.copytree(sweep.tutorial_dir(a.bed), self.case)
+            change = CANDIDATES[self.candidate]
+            if change:
+                change(self.case)
+            fc.add_time_info(self.case)
+            # the averages (fieldAverage) from -statsFrom: the blocks of
+            # runmeasures count from there
+            fc.foam_set(self.case, 'system/caseSettings',
+                        '%s/statsStart' % a.variant, a.statsFrom)
+            print('coalescenceStudy: %s: running to %g s in %s'
+                  % (self.candidate, self.fine_from, self.case), flush=True)
+            rc = subprocess.run(
+                ['./Allrun', '-' + a.variant, '-np', str(a.np), '-model',
+                 a.model, '-endTime', repr(self.fine_from), '-noPlots'],
+                cwd=self.case, stdout=open(os.path.join(
+                    self.case, 'log.Allrun'), 'w'),
+                stderr=subprocess.STDOUT).returncode
+            if rc:
+                raise SystemExit('coalescenceStudy: %s failed (exit %d): see '
+                                 '%s/log.Allrun' % (self.candidate, rc,
+                                                    self.case))
+        for end, interval in ((self.fine_from, None), (a.time, a.fine)):
+            last = float(fc.latest_time(self.case))
+            if last >= end - 1e-9:
+                continue
+            self._set(end, interval or case_setting(self.case,
+                                                     'writeInterval'))
+            print('coalescenceStudy: %s: continuing from %g to %g s'
+                  % (self.candidate, last, end), flush=True)
+            log = os.path.join(self.case, 'log.scaledMPPICFoam-from-%g'
+                               % last)
+            rc = subprocess.run(['scaledMPPICFoam'], cwd=self.case,
+                                stdout=open(log, 'w'),
+                                stderr=subprocess.STDOUT).returncode
+            if rc:
+                raise SystemExit('coalescenceStudy: %s failed (exit %d): see '
+                                 '%s' % (self.candidate, rc, log))
+
+    def measure(self):
+        """The figures of the summary from what the run wrote."""
+        a = self.a
+        js = os.path.join(self.case, 'bubbling.json')
+        subprocess.run([os.path.join(HERE, 'bubblingCheck'), '-case',
+                        self.case, '-from', repr(self.fine_from), '-to',
+                        repr(a.time), '-json', js], stdout=subprocess.DEVNULL)
+        b = json.load(open(js))
+        try:
+            m = rm.measure(self.case, a.statsFrom, a.time, list(HEIGHTS))
+        except ValueError as e:
+            raise SystemExit('coalescenceStudy: %s: %s (a longer -time or '
+                             'an earlier -statsFrom)' % (self.candidate, e))
+        rho = rm.gas_density(self.case)
+        coal = b.get('coalescence') or {}
+        out = dict(case=self.name, candidate=self.candidate,
+                   grid='%dx%d' % (case_setting(self.case, 'nx'),
+                                   case_setting(self.case, 'ny')),
+                   n_p=a.np, method=a.model,
+                   window_s='%g-%g' % (self.fine_from, a.time),
+                   stats_s='%g-%g' % (a.statsFrom, a.time),
+                   bubbling=b.get('bubbling'),
+                   bubble_d=coal.get('bubble_d_by_band'),
+                   bubbles_by_band=coal.get('band_bubbles'),
+                   central_share=b.get('rising_share_central_half'),
+                   growth_ratio=coal.get('growth_ratio'),
+                   growth_confidence=coal.get('growth_confidence'),
+                   grows=coal.get('grows'),
+                   darton=(b.get('correlation') or {}).get('d_by_band'),
+                   bed_height=m['bed_height'],
+                   bed_height_error=m['bed_height_error'],
+                   p_rms=m['pressure_rms']*rho,
+                   p_rms_error=m['pressure_rms_error']*rho,
+                   bubbling_check=b)
+        for lat in m['lateral']:
+            tag = '%02d' % round(10*lat['height'])
+            ca = rm.core_annulus(lat['vp'], lat['vp_error'])
+            out.update({'core_vp_' + tag: ca['core_vp'],
+                        'core_vp_%s_err' % tag: ca['core_vp_error'],
+                        'wall_vp_' + tag: ca['wall_vp'],
+                        'wall_vp_%s_err' % tag: ca['wall_vp_error'],
+                        'core_annulus_' + tag: ca['pattern']})
+        cpu, simulated = cumulative_over_parts(self.case, 'timeInfo',
+                                               'cpuTime')
+        out['cpu_s_per_sim_s'] = cpu/simulated if simulated > 0 else None
+        return out
+
+    def save(self, res):
+        os.makedirs(os.path.dirname(self.kept), exist_ok=True)
+        json.dump(res, open(self.kept, 'w'), indent=1)
+
+
+def joined(values, digits=4):
+    """Figures ;-separated, bottom to top ('' for a band without any)."""
+    return ';'.join('' if v is None else '%.*g' % (digits, v)
+                    for v in values or [])
+
+
+def summary_row(r):
+    row = {k: ('%.4g' % r[k] if isinstance(r.get(k), float) else r.get(k))
+           for k in SUMMARY}
+    row['bubble_d_by_band'] = joined(r.get('bubble_d'))
+    row['bubbles_by_band'] = joined(r.get('bubbles_by_band'))
+    row['darton_by_band'] = joined(r.get('darton'))
+    return row
+
+
+def kept_results(out):
+    folder = os.path.join(out, 'runs')
+    names = sorted(os.listdir(folder)) if os.path.isdir(folder) else []
+    res = [json.load(open(os.path.join(folder, n, 'result.json')))
+           for n in names if os.path.exists(os.path.join(folder, n,
+                                                         'result.json'))]
+    order = list(CANDIDATES)
+    return sorted(res, key=lambda r: (r['grid'], r['n_p'],
+                                      order.index(r['candidate'])
+                                      if r['candidate'] in order else 99))
+
+
+def write_summary(out, results):
+    path = os.path.join(out, 'summary.csv')
+    with open(path, 'w', newline='') as f:
+        w = csv.DictWriter(f, fieldnames=SUMMARY)
+        w.writeheader()
+        for r in results:
+            w.writerow(summary_row(r))
+    return path
+
+
+def check(a):
+    if a.window <= 0 or a.time - a.window <= a.statsFrom:
+        raise UsageError('-window must be positive and the fine window must '
+                         'start after -statsFrom (%g s): -time %g -window %g'
+                         % (a.statsFrom, a.time, a.window))
+    if not 0 < a.fine <= a.window/10:
+        raise UsageError('-fine %g: the snapshots of the fine window must be '
+                         'at least ten over its %g s' % (a.fine, a.window))
+    if a.np < 1:
+        raise UsageError('-np must be a positive whole number')
+
+
+def run(a):
+    """validation/coalescenceStudy: what the command does with its options a."""
+    check(a)
+    os.makedirs(a.out, exist_ok=True)
+    for c in a.candidates:
+        case = Case(a, c)
+        if case.result() or a.reportOnly:
+            continue
+        case.run()
+        res = case.measure()
+        case.save(res)
+        print('coalescenceStudy: %s: bubbles %s by fifth (m), grows %s '
+              '(%.2f), core-annulus at 0.3 / 0.5 m %s / %s'
+              % (c, joined(res['bubble_d'], 3), res['grows'],
+                 res['growth_ratio'] or float('nan'),
+                 res.get('core_annulus_03'), res.get('core_annulus_05')),
+              flush=True)
+    results = kept_results(a.out)
+    if not results:
+        raise SystemExit('coalescenceStudy: no result yet in %s' % a.out)
+    print('wrote %s (%d runs)' % (write_summary(a.out, results),
+                                  len(results)))
+    plot(a.out, results)
+
+
+def plot(out, results):
+    """Bubble diameter against height per run, beside Darton's."""
+    try:
+        import matplotlib
+        matplotlib.use('Agg')
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print('coalescenceStudy: no matplotlib; no chart')
+        return
+    fig, ax = plt.subplots(figsize=(6, 4))
+    shown = False
+    for r in results:
+        b = r.get('bubbling_check', {}).get('coalescence') or {}
+        h, d = b.get('band_mid_heights_m'), r.get('bubble_d')
+        if not h or not d:
+            continue
+        pts = [(x, 100*y) for x, y in zip(h, d) if y is not None]
+        if pts:
+            ax.plot(*zip(*pts), 'o-', label='%s n_p %d (%s)' % (
+                r['candidate'], r['n_p'], r['grid']))
+        if not shown and r.get('darton'):
+            ax.plot(h, [100*y for y in r['darton']], 'k--',
+                    label='Darton et al. (1977)')
+            shown = True
+    ax.set_xlabel('height of the fifth of the bed (m)')
+    ax.set_ylabel('median bubble diameter (cm)')
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, 'bubble-diameter.png'), dpi=100)

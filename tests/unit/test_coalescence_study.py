@@ -1,0 +1,80 @@
+# -----------------------------------------------------------------------------
+# validation/coalescenceStudy's summary: the columns the bed-physics issue
+# asks for, in its order, the diameters by band bottom to top, and options
+# that cannot make a fine window refused with the reason.
+# License: GPL-3.0-or-later (see LICENSE)
+# -----------------------------------------------------------------------------
+import argparse
+import csv
+import json
+import os
+
+import pytest
+
+from scaledmppic.commands import UsageError
+from scaledmppic.studies import coalescencestudy as cs
+
+ASKED = ['case', 'candidate', 'grid', 'n_p', 'method', 'window_s',
+         'bubble_d_by_band', 'central_share', 'core_vp_03', 'core_vp_03_err',
+         'wall_vp_03', 'wall_vp_03_err', 'core_vp_05', 'core_vp_05_err',
+         'wall_vp_05', 'wall_vp_05_err', 'bed_height', 'p_rms',
+         'cpu_s_per_sim_s']
+
+
+def options(tmp_path, **kw):
+    a = dict(bed='1', variant='quick', np=1000, model='similarity',
+             candidates=['tutorial'], time=10.0, statsFrom=3.0, window=2.0,
+             fine=0.02, runs=str(tmp_path / 'runs'), out=str(tmp_path / 'out'),
+             reportOnly=True)
+    a.update(kw)
+    return argparse.Namespace(**a)
+
+
+def kept(out, candidate, n_p, d):
+    r = dict(case='bed1-quick-np%d-%s' % (n_p, candidate), candidate=candidate,
+             grid='28x200', n_p=n_p, method='similarity', window_s='8-10',
+             bubble_d=d, bubbles_by_band=[0, 3, 5, 4, 2], central_share=0.9,
+             core_vp_03=0.02, core_vp_03_err=0.004, wall_vp_03=-0.01,
+             wall_vp_03_err=0.003, core_vp_05=0.01, core_vp_05_err=0.004,
+             wall_vp_05=-0.002, wall_vp_05_err=0.003, bed_height=0.55,
+             p_rms=120.0, cpu_s_per_sim_s=60.0, grows=False,
+             growth_ratio=1.2, darton=[0.01, 0.024, 0.035, 0.046, 0.057])
+    folder = os.path.join(out, 'runs', r['case'])
+    os.makedirs(folder)
+    json.dump(r, open(os.path.join(folder, 'result.json'), 'w'))
+
+
+def test_the_summary_has_the_asked_columns_in_order(tmp_path):
+    a = options(tmp_path)
+    kept(a.out, 'isotropy', 1000, [None, 0.021, 0.022, 0.024, 0.026])
+    kept(a.out, 'tutorial', 1000, [None, 0.02, 0.021, None, 0.03])
+    kept(a.out, 'tutorial', 250, [0.01, 0.02, 0.03, 0.04, 0.05])
+    cs.run(a)
+    rows = list(csv.reader(open(os.path.join(a.out, 'summary.csv'))))
+    assert rows[0][:len(ASKED)] == ASKED
+    body = [dict(zip(rows[0], r)) for r in rows[1:]]
+    # by n_p, then in the candidates' order: the tutorial first
+    assert [(r['n_p'], r['candidate']) for r in body] == [
+        ('250', 'tutorial'), ('1000', 'tutorial'), ('1000', 'isotropy')]
+    assert body[1]['bubble_d_by_band'] == ';0.02;0.021;;0.03'
+    assert body[2]['darton_by_band'] == '0.01;0.024;0.035;0.046;0.057'
+    assert body[0]['bubbles_by_band'] == '0;3;5;4;2'
+
+
+def test_no_kept_result_is_said(tmp_path):
+    with pytest.raises(SystemExit) as e:
+        cs.run(options(tmp_path))
+    assert 'no result yet' in str(e.value)
+
+
+@pytest.mark.parametrize('change, says', [
+    (dict(window=8.0), '-statsFrom'),           # fine window before the averages
+    (dict(window=0.0), '-window'),
+    (dict(fine=0.5), 'at least ten'),
+    (dict(np=0), '-np'),
+])
+def test_options_that_cannot_make_a_fine_window_are_refused(tmp_path, change,
+                                                            says):
+    with pytest.raises(UsageError) as e:
+        cs.run(options(tmp_path, **change))
+    assert says in str(e.value)
