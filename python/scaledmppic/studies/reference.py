@@ -27,7 +27,7 @@ import os
 
 import numpy as np
 
-from .sweep import method_deviation, simulated, machine_share
+from .sweep import method_deviation, simulated, machine_share, scaling_model
 from ..bedstats import rms
 from ..seedstats import BED_EPS, spread, noise_check
 
@@ -53,7 +53,28 @@ LONG = ['method', 'exponent', 'n_p', 'k', 'seeds', 'step', 'deltaT_mean',
         'metric',
         'error', 'error_90', 'skill', 'correlation', 'cpu_s_per_sim_s',
         'outcome']
-EXPONENT = dict(none=0, similarity=1, reference='')
+
+
+def exponent_of(method):
+    """The exponent m of a method's 1/k^m ('' for the reference and for
+    the power model at the case's own exponent)."""
+    if method == 'reference':
+        return ''
+    m = scaling_model(method)[1]
+    if m is None:
+        return ''
+    return int(m) if m == int(m) else m
+
+
+def name_of(method):
+    return NAMES.get(method, method.replace('-m', ' m '))
+
+
+def colour_of(method):
+    if method in COLOURS:
+        return COLOURS[method]
+    import matplotlib.cm
+    return matplotlib.cm.viridis(min(float(exponent_of(method) or 1)/2, 1.0))
 # the wide table (summary-wide.csv)
 SUMMARY = ['method', 'n_p', 'k', 'seeds', 'error_axial', 'error_axial_spread',
            'error_axial_90', 'error_lateral_eps', 'error_lateral_vp',
@@ -236,7 +257,7 @@ def long_rows(rows):
             if r.get(key) is None:
                 continue
             out.append(dict(
-                method=r['method'], exponent=EXPONENT.get(r['method'], ''),
+                method=r['method'], exponent=exponent_of(r['method']),
                 n_p=r['n_p'], k=r['k'], seeds=r['seeds'], step=r.get('step'),
                 deltaT_mean=r.get('deltaT'), metric=metric, error=r[key],
                 error_90=r.get(key + '_90'),
@@ -493,7 +514,7 @@ def report_lines(results, rows, ref, settings):
     for r in rows:
         lines.append('| %s | %d | %.2f | %d | %s (%s; %s) | %s | %s | %s | %s '
                      '| %s | %s | %s | %s | %s | %s |' % (
-                         NAMES.get(r['method'], r['method']), r['n_p'], r['k'],
+                         name_of(r['method']), r['n_p'], r['k'],
                          r['seeds'], fmt(r.get('error_axial')),
                          fmt(r.get('error_axial_spread')),
                          fmt(r.get('error_axial_90')),
@@ -519,10 +540,10 @@ def report_lines(results, rows, ref, settings):
         lines += ['Beside it, the paper\'s Eq. 44 as the earlier sweeps used it '
                   '(each method against its own smallest n_p, %s; axial, '
                   'first seed): %s.' % (
-                      ', '.join('%s n_p %d' % (NAMES[m], n) for m, n in sorted(
+                      ', '.join('%s n_p %d' % (name_of(m), n) for m, n in sorted(
                           set((r['method'], r['eq44_reference_n_p'])
                               for r in eq))),
-                      '; '.join('%s n_p %d %s' % (NAMES[r['method']], r['n_p'],
+                      '; '.join('%s n_p %d %s' % (name_of(r['method']), r['n_p'],
                                                   fmt(r.get('eq44_self')))
                                 for r in eq if r.get('eq44_self') is not None)),
                   '']
@@ -538,7 +559,7 @@ def report_lines(results, rows, ref, settings):
         if 'halves_noise' not in r:
             continue
         lines.append('| %s | %d | %d | %s | %s | %s | %s | %s | %s |' % (
-            NAMES.get(r['method'], r['method']), r['n_p'], r['seeds'],
+            name_of(r['method']), r['n_p'], r['seeds'],
             fmt(r['halves_noise']), fmt(r['block_error']),
             fmt(r.get('seed_spread')), fmt(r.get('net_flux_ratio'), '%.2f'),
             fmt(r.get('share_above_packed')),
@@ -631,17 +652,17 @@ def plot_chart(plt, rows, path):
         if bad:
             ax.plot([r['wall_s_per_sim_s'] for r in bad],
                     [r['error_axial'] for r in bad], 'x', ms=9,
-                    color=COLOURS[m], label=NAMES[m] + ': over-packed')
+                    color=colour_of(m), label=name_of(m) + ': over-packed')
         x = [r['wall_s_per_sim_s'] for r in sel]
         y = [r['error_axial'] for r in sel]
         e = [r.get('error_axial_spread') or 0 for r in sel]
         if sel:
-            ax.errorbar(x, y, yerr=e, fmt='o-', color=COLOURS[m], capsize=3,
-                        label=NAMES[m])
+            ax.errorbar(x, y, yerr=e, fmt='o-', color=colour_of(m), capsize=3,
+                        label=name_of(m))
         for xi, yi, r in zip(x + [r['wall_s_per_sim_s'] for r in bad],
                              y + [r['error_axial'] for r in bad], sel + bad):
             ax.annotate('%d' % r['n_p'], (xi, yi), textcoords='offset points',
-                        xytext=(4, 4), fontsize=8, color=COLOURS[m])
+                        xytext=(4, 4), fontsize=8, color=colour_of(m))
     if floor:
         ax.axhline(floor, color='k', ls='--', lw=1,
                    label='floor: n_p 1 seeds against each other')
@@ -678,8 +699,8 @@ def plot_errors(plt, rows, path):
                               else key + '_spread')
                 ax.errorbar([r['n_p'] for r in sel], [r[key] for r in sel],
                             yerr=[r.get(spread_key) or 0 for r in sel],
-                            fmt='o-', color=COLOURS[m], capsize=3,
-                            label=NAMES[m])
+                            fmt='o-', color=colour_of(m), capsize=3,
+                            label=name_of(m))
         if ref and ref[0].get(key) is not None:
             ax.axhline(ref[0][key], color='k', ls='--', lw=1, label='floor')
         ax.set_xscale('log')
@@ -705,7 +726,7 @@ def plot_profiles(plt, results, ref, path):
         for i, r in enumerate(sel):
             ax.plot(r['axial'], z, color=cmap(i/max(1, len(sel) - 1)),
                     lw=1, label='n_p %d' % r['n_p'])
-        ax.set_title(NAMES[m])
+        ax.set_title(name_of(m))
         ax.set_xlabel('eps_s (width average, time average)')
         ax.legend(fontsize=7)
     axes[0].set_ylabel('height (m)')
@@ -738,7 +759,7 @@ def plot_lateral(plt, results, ref, path):
                             color=plt.get_cmap('Reds' if m == 'none'
                                                else 'Blues')(
                                 0.35 + 0.65*i/max(1, len(sel) - 1)),
-                            label='%s n_p %d' % (NAMES[m].split()[0],
+                            label='%s n_p %d' % (name_of(m).split()[0],
                                                  r['n_p']))
             ax.set_title('%s at h = %g m' % ('eps_s' if key == 'eps'
                                              else 'v_p (m/s)', h), fontsize=9)

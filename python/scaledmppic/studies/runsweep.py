@@ -68,7 +68,7 @@ def reference_runs(a, variant):
     keep = os.path.join(a.out, 'runs')
     runs = []
     for n_p in spec['np']:
-        for model in (a.models[:1] if n_p == 1 else a.models):
+        for model in (['none'] if n_p == 1 else a.models):
             seeds = a.seeds if n_p in spec['seeded'] else a.seeds[:1]
             # n_p 1, the reference, at its own step (-deltaT reference=DT)
             dt = a.given_dt.get('reference' if n_p == 1 else model)
@@ -121,10 +121,18 @@ def run(a):
         raise UsageError('-ranks needs a positive whole number')
     if sweep.budget_error(a.jobs, a.hours):
         raise UsageError(sweep.budget_error(a.jobs, a.hours))
-    for m in a.models:
-        if m not in ('none', 'similarity', 'power'):
+    for i, m in enumerate(a.models):
+        name, colon, value = m.partition(':')
+        try:
+            exponent = float(value) if colon else 0.0
+        except ValueError:
+            exponent = -1.0
+        if name not in ('none', 'similarity', 'power') or (
+                colon and (name != 'power' or not 0 <= exponent < 1e3)):
             raise UsageError('-models: unknown scaling model %s (none, similarity, '
-                     'power)' % m)
+                     'power, or power:M with an exponent M >= 0)' % m)
+        if colon:
+            a.models[i] = sweep.power_label(exponent)
     beds = ['1', '2'] if a.bed == 'both' else [a.bed]
     given_dt = {}               # model -> the sweep grid's deltaT (-deltaT)
     for token in a.deltaT:

@@ -55,6 +55,26 @@ TUTORIALS = {'1': 'bubblingBed1', '2': 'bubblingBed2',
              'reference': 'referenceBed'}
 
 
+# A run's scaling model by name: none, similarity, or power-m<M> for the
+# power model at the exponent M (-models power:M): the name is the run's
+# folder and its results' method, so that runs of different exponents do
+# not collide
+POWER_PREFIX = 'power-m'
+
+
+def power_label(exponent):
+    """The run name of the power model at this exponent (power-m0.5)."""
+    return '%s%g' % (POWER_PREFIX, exponent)
+
+
+def scaling_model(label):
+    """(scalingModel of the case, its exponent or None) of a run's model
+    name: none 0, similarity 1, power-m<M> M, power the case's own."""
+    if label.startswith(POWER_PREFIX):
+        return 'power', float(label[len(POWER_PREFIX):])
+    return label, dict(none=0.0, similarity=1.0).get(label)
+
+
 def tutorial_dir(bed):
     """The tutorial case of a bed ('1', '2' or 'reference'; an absolute
     path in TUTORIALS stands for itself)."""
@@ -169,6 +189,13 @@ class Run:
         subprocess.run(['foamDictionary', '-entry', 'adjustTimeStep', '-set',
                         'yes' if self.delta_t is None else 'no', settings],
                        check=True, stdout=subprocess.DEVNULL)
+        model, exponent = scaling_model(self.model)
+        if model == 'power' and exponent is not None:
+            subprocess.run(['foamDictionary', '-entry',
+                            'subModels/powerCoeffs/exponent', '-set',
+                            repr(exponent), os.path.join(
+                                self.case, 'constant', 'cloudProperties')],
+                           check=True, stdout=subprocess.DEVNULL)
         if self.prepare:
             self.prepare(self.case)
 
@@ -259,7 +286,8 @@ class Run:
         if not resumed:
             self._make()
             args = ['./Allrun', '-' + self.variant, '-np', str(self.n_p),
-                    '-model', self.model, '-ranks', str(self.ranks),
+                    '-model', scaling_model(self.model)[0],
+                    '-ranks', str(self.ranks),
                     '-noPlots']
             rc, cpu = self._shell(' '.join(args), 'log.Allrun')
         else:

@@ -1,0 +1,51 @@
+# -----------------------------------------------------------------------------
+# The reference study's runs by exponent (-models power:M): each exponent a
+# run name of its own, its folder and its results' method, and the exponent
+# read back from the name in summary.csv.
+# License: GPL-3.0-or-later (see LICENSE)
+# -----------------------------------------------------------------------------
+import argparse
+
+import pytest
+
+from scaledmppic.commands import UsageError
+from scaledmppic.studies import reference, runsweep, sweep
+
+
+def test_a_power_run_is_named_by_its_exponent():
+    assert sweep.power_label(0.5) == 'power-m0.5'
+    assert sweep.power_label(2) == 'power-m2'
+    assert sweep.scaling_model('power-m1.5') == ('power', 1.5)
+    assert sweep.scaling_model('none') == ('none', 0.0)
+    assert sweep.scaling_model('similarity') == ('similarity', 1.0)
+    assert sweep.scaling_model('power') == ('power', None)   # the case's own
+    r = sweep.Run('/runs', 'reference', 'quick', 21, 50, 'power-m0.5', 27, 12,
+                  2, 0.05, None, seed=1, keep='/kept')
+    s = sweep.Run('/runs', 'reference', 'quick', 21, 50, 'power-m2', 27, 12,
+                  2, 0.05, None, seed=1, keep='/kept')
+    assert r.case.endswith('reference-quick-21x50/power-m0.5-np27-seed1')
+    assert r.case != s.case and r.kept_file != s.kept_file
+
+
+def test_the_summary_reads_the_exponent_from_the_method():
+    assert reference.exponent_of('none') == 0
+    assert reference.exponent_of('similarity') == 1
+    assert reference.exponent_of('power-m1.5') == 1.5
+    assert reference.exponent_of('power-m2') == 2
+    assert reference.exponent_of('reference') == ''
+    assert reference.name_of('power-m1.5') == 'power m 1.5'
+    assert reference.name_of('none') == 'classic (none)'
+
+
+def options(models):
+    return argparse.Namespace(
+        runs='runs', out=None, variant=None, bed='reference', case=None,
+        ranks=1, jobs=1, hours=None, models=models, deltaT=[], seeds=[1, 2, 3])
+
+
+@pytest.mark.parametrize('models', [['power:-1'], ['power:x'], ['none:0.5'],
+                                    ['linear']])
+def test_a_bad_model_or_exponent_is_refused(models):
+    with pytest.raises(UsageError) as e:
+        runsweep.run(options(models))
+    assert 'power:M' in str(e.value)
