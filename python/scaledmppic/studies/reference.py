@@ -324,14 +324,22 @@ def write_timestep(out, folders):
     """timestep.csv in out: the errors against n_p 1 of the methods' runs
     (n_p > 1) in the long summaries of out and of folders (the same study
     run at other steps, each against the same n_p 1 runs), side by side
-    by method, n_p and step."""
-    rows = []
+    by method, n_p and step (a result copied into several folders once)."""
+    rows, seen = [], set()
     for folder in [out] + list(folders):
         path = os.path.join(folder, 'summary.csv')
         with open(path) as f:
             for r in csv.DictReader(f):
                 if r['method'] == 'reference' or 'step' not in r:
                     continue
+                # a folder may hold a copy of another's runs (the adaptive
+                # ones it is compared with): each result once, where first
+                # found
+                same = (r['method'], r['n_p'], r['step'], r['metric'],
+                        r['error'])
+                if same in seen:
+                    continue
+                seen.add(same)
                 rows.append(dict(method=r['method'], n_p=int(r['n_p']),
                                  step=r['step'], deltaT=r['deltaT_mean'],
                                  seeds=r['seeds'], metric=r['metric'],
