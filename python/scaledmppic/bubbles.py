@@ -25,7 +25,8 @@
 # of the snapshot pairs. The figures: bubbles per snapshot, their equivalent
 # diameters sqrt(4 A / pi), the rise velocities of the tracked pairs, and
 # the lateral distribution of the rising bubbles (the share in the central
-# half of the width against the two outer quarters).
+# half of the width against the two outer quarters), and the rising
+# bubbles per second (each chain of rising steps counted once).
 #
 # The inlet pressure's spectrum is judged against red noise: an AR(1)
 # process with the signal's lag-1 autocorrelation and variance
@@ -142,10 +143,12 @@ def track(snapshots, dt=1.0, cell=1.0):
         fwd[(k, i)] = fwd.get((k + 1, j), 0) + 1
     pairs = max(len(found) - 1, 0)
     counted, rises, cols = set(), [], []
+    chains = 0
     for k, i, j, rise in steps:
         # a step of a bubble that rises over MIN_STEPS steps in a row
         if back.get((k, i), 0) + 1 + fwd.get((k + 1, j), 0) >= MIN_STEPS:
             counted.add(k)
+            chains += back.get((k, i), 0) == 0     # its first rising step
             rises.append(rise*cell/dt)
             cols.append(0.5*(found[k][i]['col'] + found[k + 1][j]['col']))
     diameters = [b['diameter']*cell for f in found for b in f]
@@ -164,7 +167,11 @@ def track(snapshots, dt=1.0, cell=1.0):
                rise_velocity_median=(float(np.median(rises))
                                      if rises else None),
                rising_share_central_half=(float(central.mean())
-                                          if len(cols) else None))
+                                          if len(cols) else None),
+               # the bubbles seen rising (each chain of rising steps once),
+               # per second of the snapshots' span
+               rising_bubbles=chains,
+               rising_bubbles_per_s=(chains/(pairs*dt) if pairs else 0.0))
     res['bubbling'] = bool(pairs > 0 and len(counted) >= RISING_SHARE*pairs)
     return res
 

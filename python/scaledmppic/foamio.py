@@ -291,3 +291,14 @@ def read_verdict(case, name='divergenceGuard'):
             value = value[1:-1].replace('\\"', '"')
         out[m.group(1)] = value
     return out
+
+
+def particle_diameter(case):
+    """d_p of the initial bed's injection (constant/cloudProperties: its
+    fixedValue size distribution; ValueError naming the file without it)."""
+    path = os.path.join(case, 'constant', 'cloudProperties')
+    m = re.search(r'fixedValueDistribution\s*\{\s*value\s+([-+0-9.eE]+)\s*;',
+                  open(path).read())
+    if not m:
+        raise ValueError('%s: no fixedValueDistribution value (d_p)' % path)
+    return float(m.group(1))

@@ -29,6 +29,7 @@ def void(g, row, col, size):
 def test_a_bed_at_rest_does_not_bubble():
     res = bubbles.track([bed() for _ in range(40)])
     assert res['snapshots_with_bubbles'] == 0 and not res['bubbling']
+    assert res['rising_bubbles'] == 0 and res['rising_bubbles_per_s'] == 0
 
 
 def test_a_bed_without_a_surface_has_no_bubble():
@@ -97,6 +98,9 @@ def test_rising_bubbles_bubble():
     assert abs(res['bubble_diameter_median']
                - np.sqrt(4*25/np.pi)*0.005) < 1e-9
     assert res['rising_share_central_half'] == 1.0
+    # two bubbles: the first over snapshots 0-24, the second from 25 on
+    assert res['rising_bubbles'] == 2
+    assert abs(res['rising_bubbles_per_s'] - 2/(40*0.05)) < 1e-9
 
 
 def test_red_noise_has_no_1_to_5_hz_peak():

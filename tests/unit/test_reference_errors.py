@@ -17,10 +17,13 @@ Z = np.linspace(0.0025, 0.2475, 50)
 
 
 def run(model, n_p, seed, axial, height=0.1, freq=3.0, prms=100.0,
-        lateral=None, outcome='ok'):
+        lateral=None, outcome='ok', bubbles=(0.02, 0.3, 2.0)):
     lat = lateral or [dict(height=0.03, eps=[0.5, 0.5], vp=[0.1, -0.1]),
                       dict(height=0.06, eps=[0.4, 0.4], vp=[0.2, -0.2])]
+    d, v, f = bubbles if bubbles else (None, None, 0.0)
     return dict(model=model, n_p=n_p, seed=seed, outcome=outcome,
+                bubbles=dict(bubble_diameter_median=d, rise_velocity_median=v,
+                             rising_bubbles_per_s=f),
                 z=Z.tolist(), axial=list(axial), axial_noise=[0.001]*50,
                 axial_blocks=[list(axial)]*5, axial_block_error=[0.002]*50,
                 lateral=lat, bed_height=height, pressure_frequency=freq,
@@ -220,3 +223,26 @@ def test_long_summary_and_closer_table():
     table = {t['metric']: t for t in ref.closer_table(long) if t['n_p'] == 27}
     assert table['axial_eps_s']['closer'] == 'scaled'
     assert table['bed_height']['closer'] == 'tie'    # the same, spread 0
+
+
+def test_bubble_metrics_against_n_p_1():
+    """The tracked bubbles' diameter, rise velocity and bubbles per second
+    against the mean of the n_p 1 seeds; where n_p 1 found no bubble, no
+    diameter or velocity error, and the bubbles per second against its 0."""
+    refs = [run('none', 1, s, profile(0.5), bubbles=(0.02 + 0.002*s, 0.3, 2.0))
+            for s in (1, 2, 3)]
+    r = run('similarity', 27, 1, profile(0.5), bubbles=(0.03, 0.25, 3.5))
+    rows, _ = ref.summarize(refs + [r])
+    row = [x for x in rows if x['method'] == 'similarity'][0]
+    assert row['error_bubble_diameter'] == pytest.approx(0.03 - 0.024)
+    assert row['error_rise_velocity'] == pytest.approx(0.05)
+    assert row['error_bubbles_per_second'] == pytest.approx(1.5)
+    banded = [run('none', 1, s, profile(0.5), bubbles=None) for s in (1, 2)]
+    rows, _ = ref.summarize(banded + [r])
+    row = [x for x in rows if x['method'] == 'similarity'][0]
+    assert 'error_bubble_diameter' not in row
+    assert 'error_rise_velocity' not in row
+    assert row['error_bubbles_per_second'] == pytest.approx(3.5)
+    metrics = {x['metric'] for x in ref.long_rows(rows)
+               if x['method'] == 'similarity'}
+    assert 'bubbles_per_second' in metrics and 'bubble_diameter' not in metrics

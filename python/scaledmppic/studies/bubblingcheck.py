@@ -14,8 +14,7 @@ import numpy as np
 from .. import bubbles, coalescence, twophase
 from ..runmeasures import gas_density
 from ..foamio import (read_internal, grid_indices, case_setting,
-                      time_dirs, dict_number, read_dat)
-from .gridstudy import particle_diameter
+                      time_dirs, dict_number, read_dat, particle_diameter)
 
 # the voidage at minimum fluidization of U_mf for the correlation (the
 # tutorials' assumption, doc/physics.md section 5)
@@ -38,6 +37,34 @@ def eps_field(case, t, shape, ix, iy):
     return g
 
 
+
+
+def snapshots(case, t0, t1):
+    """The eps_s snapshots written in [t0, t1] (row 0 at the bottom), their
+    spacing, the cell height and the last snapshot's time; ValueError when
+    there are fewer than 3 or they are not equally spaced."""
+    xs, ys, ix, iy = grid(case)
+    times = [(float(t), t) for t in time_dirs(case, t0)
+             if float(t) <= t1 + 1e-9
+             and os.path.exists(os.path.join(case, t, 'alpha.air'))]
+    if len(times) < 3:
+        raise ValueError('%d eps_s snapshots in [%g, %g] s in %s; at least 3 '
+                         'are needed' % (len(times), t0, t1, case))
+    dts = np.diff([t for t, _ in times])
+    if dts.max() - dts.min() > 1e-6*dts.max():
+        raise ValueError('the snapshots are not equally spaced in [%g, %g] s'
+                         % (t0, times[-1][0]))
+    snaps = [eps_field(case, t, (len(ys), len(xs)), ix, iy) for _, t in times]
+    return snaps, float(dts.mean()), float(ys[1] - ys[0]), times[-1][0]
+
+
+def tracked(case, t0, t1):
+    """The tracked bubbles' figures over [t0, t1] (scaledmppic.bubbles.track)
+    with the snapshots' spacing; ValueError as snapshots()."""
+    snaps, dt, dy, _ = snapshots(case, t0, t1)
+    res = bubbles.track(snaps, dt=dt, cell=dy)
+    res['snapshot_interval_s'] = dt
+    return res
 
 
 def bubble_size_correlation(case, coal):
@@ -86,25 +113,16 @@ def run(a):
     """validation/bubblingCheck: what the command does with its options a."""
     case = a.case
     t0 = case_setting(case, 'statsStart') if a.t0 is None else a.t0
-    xs, ys, ix, iy = grid(case)
-    dy = ys[1] - ys[0]
-    times = [(float(t), t) for t in time_dirs(case, t0)
-             if float(t) <= a.t1 + 1e-9
-             and os.path.exists(os.path.join(case, t, 'alpha.air'))]
-    if len(times) < 3:
-        sys.exit('bubblingCheck: %d eps_s snapshots in [%g, %g] s in %s; at '
-                 'least 3 are needed' % (len(times), t0, a.t1, case))
+    try:
+        snaps, dt, dy, t_end = snapshots(case, t0, a.t1)
+    except ValueError as e:
+        sys.exit('bubblingCheck: %s' % e)
     # the case by its folder's name: the figures are committed with reports,
     # which name no path of the machine they were made on
     res = dict(case=os.path.basename(os.path.abspath(case)), from_s=t0,
-               to_s=float(times[-1][1]))
-    snaps = [eps_field(case, t, (len(ys), len(xs)), ix, iy) for _, t in times]
-    dts = np.diff([t for t, _ in times])
-    if dts.max() - dts.min() > 1e-6*dts.max():
-        sys.exit('bubblingCheck: the snapshots are not equally spaced in '
-                 '[%g, %g] s' % (t0, res['to_s']))
-    res.update(bubbles.track(snaps, dt=float(dts.mean()), cell=float(dy)))
-    res['snapshot_interval_s'] = float(dts.mean())
+               to_s=t_end)
+    res.update(bubbles.track(snaps, dt=dt, cell=dy))
+    res['snapshot_interval_s'] = dt
     heights = [(bubbles.surface_row(g) + 1)*dy for g in snaps]
     res['mean_bed_height_m'] = float(np.mean(heights))
     res['coalescence'] = coalescence.measure(snaps, cell=float(dy))

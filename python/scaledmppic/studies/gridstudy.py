@@ -40,6 +40,7 @@ from ..commands import UsageError
 from ..foamio import dict_number
 from ..runmeasures import core_annulus
 from . import sweep
+from ..foamio import particle_diameter
 from ..runmeasures import standard_error
 from ..seedstats import BED_EPS    # a row of the bed
 
@@ -76,17 +77,6 @@ def set_drag(case, drag):
     block = 'HdModel\n        {\n            %s\n        }' % DRAGS[drag][1]
     with open(path, 'w') as f:
         f.write(text[:m.start()] + block + text[m.end():])
-
-
-def particle_diameter(case):
-    """d_p of the initial bed's injection (constant/cloudProperties: its
-    fixedValue size distribution; ValueError naming the file without it)."""
-    path = os.path.join(case, 'constant', 'cloudProperties')
-    m = re.search(r'fixedValueDistribution\s*\{\s*value\s+([-+0-9.eE]+)\s*;',
-                  open(path).read())
-    if not m:
-        raise ValueError('%s: no fixedValueDistribution value (d_p)' % path)
-    return float(m.group(1))
 
 
 def parse_grid(token):

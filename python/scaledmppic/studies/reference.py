@@ -42,11 +42,22 @@ PACKED_MARGIN = 0.02
 # metric's error key, and the key of its skill (or correlation) if any
 METRICS = dict(axial_eps_s='skill_axial', lateral_eps_s='skill_lateral_eps',
                lateral_vp='skill_lateral_vp', bed_height=None,
-               pressure_rms=None, pressure_frequency=None)
+               pressure_rms=None, pressure_frequency=None,
+               bubble_diameter=None, rise_velocity=None,
+               bubbles_per_second=None)
 ERROR_KEY = dict(axial_eps_s='error_axial', lateral_eps_s='error_lateral_eps',
                  lateral_vp='error_lateral_vp', bed_height='error_height',
                  pressure_rms='error_pressure_rms',
-                 pressure_frequency='error_pressure_frequency')
+                 pressure_frequency='error_pressure_frequency',
+                 bubble_diameter='error_bubble_diameter',
+                 rise_velocity='error_rise_velocity',
+                 bubbles_per_second='error_bubbles_per_second')
+# the tracked bubbles' figures (a run's result 'bubbles', from
+# validation/bubblingCheck's tracking over the window): a metric has no
+# error where n_p 1 or the run has no figure (no bubble found)
+BUBBLE_KEY = dict(bubble_diameter='bubble_diameter_median',
+                  rise_velocity='rise_velocity_median',
+                  bubbles_per_second='rising_bubbles_per_s')
 CORRELATION_KEY = dict(lateral_eps_s='corr_lateral_eps',
                        lateral_vp='corr_lateral_vp')
 LONG = ['method', 'exponent', 'n_p', 'k', 'seeds', 'step', 'deltaT_mean',
@@ -110,6 +121,12 @@ class Reference:
         self.trivial_lateral_vp = [rms(L['vp']) for L in self.lateral]
         self.freq = float(np.mean([r['pressure_frequency'] for r in runs]))
         self.prms = float(np.mean([r['pressure_rms'] for r in runs]))
+        # a bubble figure of n_p 1 only where every seed has it
+        self.bubbles = {}
+        for metric, key in BUBBLE_KEY.items():
+            values = [(r.get('bubbles') or {}).get(key) for r in runs]
+            self.bubbles[metric] = (float(np.mean(values)) if all(
+                v is not None for v in values) else None)
 
     def without(self, run):
         """The reference of the other seeds (for a seed's own error)."""
@@ -146,7 +163,14 @@ def errors(run, ref):
     n = range(len(lat))
     e_eps = [rms(np.asarray(lat[i]['eps']) - ref.lateral[i]['eps']) for i in n]
     e_vp = [rms(np.asarray(lat[i]['vp']) - ref.lateral[i]['vp']) for i in n]
+    found = run.get('bubbles') or {}
+    bubble_errors = {
+        ERROR_KEY[m]: (abs(found[key] - ref.bubbles[m])
+                       if found.get(key) is not None
+                       and ref.bubbles[m] is not None else None)
+        for m, key in BUBBLE_KEY.items()}
     return dict(
+        **bubble_errors,
         error_axial=e_axial,
         error_lateral_eps=float(np.mean(e_eps)),
         error_lateral_vp=float(np.mean(e_vp)),
@@ -196,6 +220,7 @@ def summarize(results):
         for key in ('error_axial', 'error_lateral_eps', 'error_lateral_vp',
                     'error_height', 'error_pressure_frequency',
                     'error_pressure_rms') + tuple(
+                        ERROR_KEY[m] for m in BUBBLE_KEY) + tuple(
                         k for k in METRICS.values() if k) + tuple(
                         CORRELATION_KEY.values()):
             values = [e[key] for e in errs if e.get(key) is not None]

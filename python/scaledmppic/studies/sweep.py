@@ -38,6 +38,7 @@ import numpy as np
 from .. import bedstats
 from .. import deviation as dv
 from .. import runmeasures
+from . import bubblingcheck
 from ..foamio import (case_setting, time_dirs, cumulative_over_parts,
                     dict_number, read_dat_parts, read_verdict)
 
@@ -51,6 +52,12 @@ WRITE_FLAG = 'writeInProgress'   # the solver's flag (solverControls)
 # noise at n_p 2000 0.118); a bed that expands more when healthy says how
 # high in its caseSettings (lostHeight: the reference bed at 2 U_mf)
 LOST_SHARE, LOST_HEIGHT = 0.05, 1.2
+# what a seeded run keeps of validation/bubblingCheck's tracking
+BUBBLE_FIGURES = ('snapshots', 'snapshot_interval_s', 'bubbles_per_snapshot',
+                  'pairs_with_rising_bubble', 'snapshot_pairs',
+                  'bubble_diameter_median', 'rise_velocity_median',
+                  'rising_bubbles', 'rising_bubbles_per_s',
+                  'rising_share_central_half', 'bubbling')
 TUTORIALS = {'1': 'bubblingBed1', '2': 'bubblingBed2',
              'reference': 'referenceBed'}
 
@@ -392,6 +399,12 @@ class Run:
                                                end, self.heights))
             except ValueError as e:
                 res['measure_error'] = str(e)
+            # the tracked bubbles of the window's snapshots
+            try:
+                b = bubblingcheck.tracked(self.case, self.stats_from, end)
+                res['bubbles'] = {k: b[k] for k in BUBBLE_FIGURES}
+            except (ValueError, OSError) as e:
+                res['bubbles_error'] = str(e)
         return res
 
     def remeasure(self):
