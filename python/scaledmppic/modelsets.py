@@ -162,3 +162,9 @@ def explicit_isotropy(case):
     replace_once(cloud_properties(case), '    packingModel    stressGradient;',
                  '    packingModel    explicit;')
     isotropy(case)
+
+
+def wide_fast_bed(case):
+    """wideBed and fastGas together: the bed 0.2 m wide at 3.0 U_mf."""
+    wide_bed(case)
+    fast_gas(case)
