@@ -230,6 +230,7 @@ def run(a):
                  res['growth_ratio'] or float('nan'),
                  res.get('core_annulus_03'), res.get('core_annulus_05')),
               flush=True)
+        write_summary(a.out, kept_results(a.out))   # after every run
     results = kept_results(a.out)
     if not results:
         raise SystemExit('coalescenceStudy: no result yet in %s' % a.out)
