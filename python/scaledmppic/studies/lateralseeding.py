@@ -24,7 +24,8 @@ CANDIDATES = {'tutorial': None, 'isotropy': ms.isotropy,
               'inletProfile': ms.inlet_profile, 'orifices': ms.orifices,
               'wallFriction': ms.wall_friction,
               'isotropyDamping': ms.isotropy_damping, 'fastGas': ms.fast_gas,
-              'wideBed': ms.wide_bed, 'wideFastBed': ms.wide_fast_bed}
+              'wideBed': ms.wide_bed, 'wideFastBed': ms.wide_fast_bed,
+              'explicitIsotropy': ms.explicit_isotropy}
 
 
 def make_and_run(case, candidate, end_time, source):
