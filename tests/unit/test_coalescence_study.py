@@ -78,3 +78,20 @@ def test_options_that_cannot_make_a_fine_window_are_refused(tmp_path, change,
     with pytest.raises(UsageError) as e:
         cs.run(options(tmp_path, **change))
     assert says in str(e.value)
+
+
+def test_a_candidate_that_fails_is_a_row_with_its_reason(tmp_path):
+    a = options(tmp_path)
+    kept(a.out, 'tutorial', 1000, [None, 0.02, 0.021, 0.022, 0.03])
+    folder = os.path.join(a.out, 'runs', 'bed1-quick-np1000-basicAveraging')
+    os.makedirs(folder)
+    json.dump(dict(case='bed1-quick-np1000-basicAveraging',
+                   candidate='basicAveraging', grid='28x200', n_p=1000,
+                   method='similarity',
+                   outcome='failed at 0.0021 s: the gas Courant number 99'),
+              open(os.path.join(folder, 'result.json'), 'w'))
+    cs.run(a)
+    rows = list(csv.DictReader(open(os.path.join(a.out, 'summary.csv'))))
+    assert [r['outcome'] for r in rows] == [
+        'ok', 'failed at 0.0021 s: the gas Courant number 99']
+    assert rows[1]['bubble_d_by_band'] == '' and rows[1]['p_rms'] == ''

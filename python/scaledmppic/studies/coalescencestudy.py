@@ -16,7 +16,8 @@ from .. import foamcase as fc
 from .. import modelsets as ms
 from .. import runmeasures as rm
 from ..commands import UsageError
-from ..foamio import case_setting, cumulative_over_parts, time_dirs
+from ..foamio import (case_setting, cumulative_over_parts, read_verdict,
+                      time_dirs)
 from . import sweep
 
 HERE = os.path.join(ROOT, 'validation')
@@ -38,11 +39,15 @@ SUMMARY = ['case', 'candidate', 'grid', 'n_p', 'method', 'window_s',
            'bubble_d_by_band', 'central_share', 'core_vp_03', 'core_vp_03_err',
            'wall_vp_03', 'wall_vp_03_err', 'core_vp_05', 'core_vp_05_err',
            'wall_vp_05', 'wall_vp_05_err', 'bed_height', 'p_rms',
-           'cpu_s_per_sim_s',
+           'cpu_s_per_sim_s', 'outcome',
            # beyond the columns asked: what the verdicts rest on
            'bubbling', 'bubbles_by_band', 'growth_ratio', 'growth_confidence',
            'grows', 'darton_by_band', 'core_annulus_03', 'core_annulus_05',
            'bed_height_error', 'p_rms_error', 'stats_s']
+
+
+class RunFailed(Exception):
+    """The solver stopped before the end (the guard's verdict, if any)."""
 
 
 class Case:
@@ -92,9 +97,7 @@ class Case:
                     self.case, 'log.Allrun'), 'w'),
                 stderr=subprocess.STDOUT).returncode
             if rc:
-                raise SystemExit('coalescenceStudy: %s failed (exit %d): see '
-                                 '%s/log.Allrun' % (self.candidate, rc,
-                                                    self.case))
+                self.failed(rc, 'log.Allrun')
         for end, interval in ((self.fine_from, None), (a.time, a.fine)):
             last = float(fc.latest_time(self.case))
             if last >= end - 1e-9:
@@ -109,8 +112,16 @@ class Case:
                                 stdout=open(log, 'w'),
                                 stderr=subprocess.STDOUT).returncode
             if rc:
-                raise SystemExit('coalescenceStudy: %s failed (exit %d): see '
-                                 '%s' % (self.candidate, rc, log))
+                self.failed(rc, os.path.basename(log))
+
+    def failed(self, rc, log):
+        """Raise RunFailed with what the divergence guard said (or the exit
+        code and the log)."""
+        v = read_verdict(self.case) or {}
+        if v.get('outcome') == 'failed':
+            raise RunFailed('failed at %s s: %s' % (
+                v.get('time'), v.get('message', '').split('\n')[0].rstrip('.')))
+        raise RunFailed('crashed (exit %d, see %s)' % (rc, log))
 
     def measure(self):
         """The figures of the summary from what the run wrote."""
@@ -173,6 +184,7 @@ def joined(values, digits=4):
 def summary_row(r):
     row = {k: ('%.4g' % r[k] if isinstance(r.get(k), float) else r.get(k))
            for k in SUMMARY}
+    row['outcome'] = r.get('outcome', 'ok')
     row['bubble_d_by_band'] = joined(r.get('bubble_d'))
     row['bubbles_by_band'] = joined(r.get('bubbles_by_band'))
     row['darton_by_band'] = joined(r.get('darton'))
@@ -221,8 +233,19 @@ def run(a):
         case = Case(a, c)
         if case.result() or a.reportOnly:
             continue
-        case.run()
+        try:
+            case.run()
+        except RunFailed as e:
+            # a result too: the candidate cannot run this bed
+            res = dict(case=case.name, candidate=c, grid='%dx%d' % (
+                case_setting(case.case, 'nx'), case_setting(case.case, 'ny')),
+                n_p=a.np, method=a.model, outcome=str(e))
+            case.save(res)
+            print('coalescenceStudy: %s: %s' % (c, e), flush=True)
+            write_summary(a.out, kept_results(a.out))
+            continue
         res = case.measure()
+        res['outcome'] = 'ok'
         case.save(res)
         print('coalescenceStudy: %s: bubbles %s by fifth (m), grows %s '
               '(%.2f), core-annulus at 0.3 / 0.5 m %s / %s'
