@@ -179,7 +179,7 @@ def test_bed1_quick_bubbles(tmp_path):
 
 @pytest.mark.quick
 @pytest.mark.parametrize('bed', ['bubblingBed1', 'bubblingBed2',
-                                 'referenceBed'])
+                                 'referenceBed', 'referenceBedWide'])
 def test_allrun_works_from_sh_without_the_environment(bed):
     """A tutorial's ./Allrun (a /bin/sh script) run by sh with no OpenFOAM
     environment sourced reruns itself under bash and sources ours: -help

@@ -530,14 +530,17 @@ def report_lines(results, rows, ref, settings):
     floor = floor_of(rows)
     lines = [
         '# The reference study: both methods against n_p = 1', '',
-        'Written by `validation/Allrun -bed reference` on %s from %d runs '
-        '(%d rank(s) each, %s). Bed: `tutorials/referenceBed`; every figure '
+        'Written by `validation/Allrun -bed %s` on %s from %d runs '
+        '(%d rank(s) each, %s). Bed: `%s`; every figure '
         'below is what these runs measured; the errors are against the mean '
         'of the %d n_p = 1 seed(s) (scaledmppic.studies.reference says how '
         'each is computed).' % (
-            datetime.date.today().isoformat(), len(results),
+            settings.get('bed', 'reference'), datetime.date.today().isoformat(),
+            len(results),
             settings.get('ranks', 1),
-            machine_share(results), len(ref.runs)), '']
+            machine_share(results), settings.get('case',
+                                                 'tutorials/referenceBed'),
+            len(ref.runs)), '']
     lines += ['## Errors against n_p = 1', '',
               '| method | n_p | k | seeds | axial eps_s (spread; 90%) | '
               'lateral eps_s | lateral v_p (m/s) | bed height (m) | '

@@ -39,7 +39,15 @@ SWEEPS = {
                                  statsFrom=2, sample=0.05,
                                  seeded=[1, 8, 27, 64, 125, 343],
                                  heights=[0.02, 0.04]),
+    # the second reference bed (wider, 3 U_mf): up to the largest n_p with
+    # phi_1 <= 0.2 (125: 0.18)
+    ('referenceWide', 'quick'): dict(np=[1, 8, 27, 64, 125], time=12,
+                                     statsFrom=2, sample=0.05,
+                                     seeded=[1, 8, 27, 64, 125],
+                                     heights=[0.02, 0.04]),
 }
+# the beds of the reference study (both methods against their n_p 1)
+REFERENCE_BEDS = ('reference', 'referenceWide')
 
 
 def variant_setting(bed, variant, key):
@@ -58,13 +66,13 @@ def reference_runs(a, variant):
     unless -deltaT gives one; no refined stability grid (the failures of the
     sweep itself are the study's stability map)."""
     if a.case:
-        sweep.TUTORIALS['reference'] = os.path.abspath(a.case)
-    spec = dict(SWEEPS[('reference', variant)])
+        sweep.TUTORIALS[a.bed] = os.path.abspath(a.case)
+    spec = dict(SWEEPS[(a.bed, variant)])
     for key in ('np', 'time', 'statsFrom', 'sample'):
         if getattr(a, key) is not None:
             spec[key] = getattr(a, key)
-    nx = int(variant_setting('reference', variant, 'nx'))
-    ny = int(variant_setting('reference', variant, 'ny'))
+    nx = int(variant_setting(a.bed, variant, 'nx'))
+    ny = int(variant_setting(a.bed, variant, 'ny'))
     keep = os.path.join(a.out, 'runs')
     runs = []
     for n_p in spec['np']:
@@ -75,7 +83,7 @@ def reference_runs(a, variant):
             for seed in seeds:
                 # a run at a fixed step is a run of its own: its folder
                 # and kept result name the step
-                runs.append(sweep.Run(a.runs, 'reference', variant, nx, ny,
+                runs.append(sweep.Run(a.runs, a.bed, variant, nx, ny,
                                       model, n_p, spec['time'],
                                       spec['statsFrom'], spec['sample'], dt,
                                       a.ranks, seed=seed, keep=keep,
@@ -97,12 +105,12 @@ def run(a):
     a.runs = os.path.abspath(a.runs)
     a.out = os.path.abspath(a.out) if a.out else None
     variant = a.variant or 'quick'
-    if a.bed == 'reference' and variant != 'quick':
-        raise UsageError('-bed reference has only the quick variant')
+    if a.bed in REFERENCE_BEDS and variant != 'quick':
+        raise UsageError('-bed %s has only the quick variant' % a.bed)
     if a.case and not os.path.isfile(os.path.join(a.case, 'system',
                                                    'caseSettings')):
         raise UsageError('-case %s: not a bed case (no system/caseSettings)' % a.case)
-    if a.case and a.bed != 'reference':
+    if a.case and a.bed not in REFERENCE_BEDS:
         # a changed bed: its results must not mix with the tutorial's
         if a.bed == 'both':
             raise UsageError('-case: give one bed (-bed 1 or -bed 2)')
@@ -113,8 +121,8 @@ def run(a):
         if a.runs == os.path.join(HERE, 'runs'):
             a.runs = os.path.join(os.path.abspath(a.out), 'raw')
     if a.out is None:
-        a.out = (os.path.join(HERE, 'report', 'reference')
-                 if a.bed == 'reference' else
+        a.out = (os.path.join(HERE, 'report', a.bed)
+                 if a.bed in REFERENCE_BEDS else
                  os.path.join(HERE, 'report', 'sweep',
                               '%s-bed%s' % (variant, a.bed)))
     if a.ranks < 1:
@@ -142,7 +150,7 @@ def run(a):
         except ValueError:
             dt = -1.0
         # reference=DT: the reference study's n_p 1 runs
-        named = a.models + (['reference'] if a.bed == 'reference' else [])
+        named = a.models + (['reference'] if a.bed in REFERENCE_BEDS else [])
         if not dt > 0 or (model and model not in named):
             raise UsageError('-deltaT %s: give a time step in s (e.g. 5e-4), for every '
                      'model, or MODEL=DT with MODEL one of %s'
@@ -154,7 +162,7 @@ def run(a):
         raise UsageError('-seeds needs whole numbers >= 0')
 
     runs = []
-    if a.bed == 'reference':
+    if a.bed in REFERENCE_BEDS:
         beds = []
         runs = reference_runs(a, variant)
     for bed in beds:
@@ -203,7 +211,7 @@ def run(a):
                                               a.ranks, profiles=False,
                                               keep=keep))
 
-    if any(r.kept_file for r in runs) and a.bed != 'reference':
+    if any(r.kept_file for r in runs) and a.bed not in REFERENCE_BEDS:
         # a seeded bed sweep: the cheapest runs first (the largest n_p), the
         # stability map's last, so that a chunk completes as many runs as it
         # can (only completed runs are kept for a continuation elsewhere)
@@ -227,8 +235,13 @@ def run(a):
     results = [r.result() for r in runs if r.done()]
     left = len(runs) - len(results)
     settings = dict(variant=variant, models=a.models, ranks=a.ranks,
-                    jobs=a.jobs, cores=os.cpu_count())
-    if results and a.bed == 'reference':
+                    jobs=a.jobs, cores=os.cpu_count(), bed=a.bed)
+    if a.bed in REFERENCE_BEDS:
+        tutorial = sweep.tutorial_dir(a.bed)
+        # a -case copy is named by its folder, the tutorials by their path
+        settings['case'] = (os.path.basename(tutorial) if a.case else
+                            'tutorials/' + sweep.TUTORIALS[a.bed])
+    if results and a.bed in REFERENCE_BEDS:
         try:
             reference.write(results, a.out, settings)
             if a.timestepOf:

@@ -59,7 +59,7 @@ BUBBLE_FIGURES = ('snapshots', 'snapshot_interval_s', 'bubbles_per_snapshot',
                   'rising_bubbles', 'rising_bubbles_per_s',
                   'rising_share_central_half', 'bubbling')
 TUTORIALS = {'1': 'bubblingBed1', '2': 'bubblingBed2',
-             'reference': 'referenceBed'}
+             'reference': 'referenceBed', 'referenceWide': 'referenceBedWide'}
 
 
 # A run's scaling model by name: none, similarity, or power-m<M> for the
@@ -83,8 +83,8 @@ def scaling_model(label):
 
 
 def tutorial_dir(bed):
-    """The tutorial case of a bed ('1', '2' or 'reference'; an absolute
-    path in TUTORIALS stands for itself)."""
+    """The tutorial case of a bed ('1', '2', 'reference' or
+    'referenceWide'; an absolute path in TUTORIALS stands for itself)."""
     return os.path.join(ROOT, 'tutorials', TUTORIALS[bed])
 
 
