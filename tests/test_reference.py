@@ -84,12 +84,17 @@ def test_reduced_reference_study_and_continue_elsewhere(tmp_path):
     assert set(long[0]) >= {'method', 'exponent', 'n_p', 'k', 'seeds',
                             'deltaT_mean', 'metric', 'error', 'error_90',
                             'skill', 'cpu_s_per_sim_s', 'outcome'}
-    assert {(r['method'], r['metric']) for r in long
-            if r['n_p'] == '27'} == {(m, k) for m in ('none', 'similarity')
-                                     for k in ('axial_eps_s', 'lateral_eps_s',
-                                               'lateral_vp', 'bed_height',
-                                               'pressure_rms',
-                                               'pressure_frequency')}
+    got = {(r['method'], r['metric']) for r in long if r['n_p'] == '27'}
+    methods = ('none', 'similarity')
+    base = {(m, k) for m in methods
+            for k in ('axial_eps_s', 'lateral_eps_s', 'lateral_vp',
+                      'bed_height', 'pressure_rms', 'pressure_frequency')}
+    # the tracked bubbles: a rate always (0 where none rises), a diameter
+    # and a rise velocity only where n_p 1 and the run have bubbles
+    bubbles = {(m, k) for m in methods
+               for k in ('bubble_diameter', 'rise_velocity')}
+    rates = {(m, 'bubbles_per_second') for m in methods}
+    assert base | rates <= got <= base | rates | bubbles, got
     assert os.path.exists(os.path.join(out, 'closer.csv'))
     assert set(rows) == {('reference', 1), ('none', 27), ('similarity', 27)}
     for key in ('method', 'n_p', 'k', 'seeds', 'error_axial',
