@@ -31,7 +31,7 @@ def options(tmp_path, **kw):
 
 
 def kept(out, candidate, n_p, d):
-    r = dict(case='bed1-quick-np%d-%s' % (n_p, candidate), candidate=candidate,
+    r = dict(case='bed1-quick-similarity-np%d-%s' % (n_p, candidate), candidate=candidate,
              grid='28x200', n_p=n_p, method='similarity', window_s='8-10',
              bubble_d=d, bubbles_by_band=[0, 3, 5, 4, 2], central_share=0.9,
              core_vp_03=0.02, core_vp_03_err=0.004, wall_vp_03=-0.01,
@@ -83,9 +83,9 @@ def test_options_that_cannot_make_a_fine_window_are_refused(tmp_path, change,
 def test_a_candidate_that_fails_is_a_row_with_its_reason(tmp_path):
     a = options(tmp_path)
     kept(a.out, 'tutorial', 1000, [None, 0.02, 0.021, 0.022, 0.03])
-    folder = os.path.join(a.out, 'runs', 'bed1-quick-np1000-basicAveraging')
+    folder = os.path.join(a.out, 'runs', 'bed1-quick-similarity-np1000-basicAveraging')
     os.makedirs(folder)
-    json.dump(dict(case='bed1-quick-np1000-basicAveraging',
+    json.dump(dict(case='bed1-quick-similarity-np1000-basicAveraging',
                    candidate='basicAveraging', grid='28x200', n_p=1000,
                    method='similarity',
                    outcome='failed at 0.0021 s: the gas Courant number 99'),

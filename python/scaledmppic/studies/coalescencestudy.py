@@ -57,8 +57,9 @@ class Case:
 
     def __init__(self, a, candidate):
         self.a, self.candidate = a, candidate
-        self.name = '%s-%s-np%d-%s' % (sweep.bed_tag(a.bed), a.variant,
-                                       a.np, candidate)
+        # the run by bed, grid variant, method, n_p and candidate
+        self.name = '%s-%s-%s-np%d-%s' % (sweep.bed_tag(a.bed), a.variant,
+                                          a.model, a.np, candidate)
         self.case = os.path.join(a.runs, self.name)
         self.kept = os.path.join(a.out, 'runs', self.name, 'result.json')
         self.fine_from = a.time - a.window
