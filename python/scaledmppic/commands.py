@@ -61,3 +61,15 @@ def run(ap, function, argv=None):
         return function(options) or 0
     except UsageError as e:
         ap.error(str(e))
+
+
+def seed(text):
+    """An argparse type: a random seed, a whole number >= 0."""
+    try:
+        value = int(text)
+    except ValueError:
+        value = -1
+    if value < 0:
+        raise argparse.ArgumentTypeError(
+            '%r: a seed is a whole number >= 0' % text)
+    return value

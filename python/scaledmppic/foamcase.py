@@ -109,6 +109,47 @@ def latest_time(case):
     return time_dirs(case)[-1]
 
 
+def has_run(case):
+    """Whether the case has written a time after 0 (a run to continue)."""
+    return os.path.isdir(case) and any(float(t) > 0 for t in time_dirs(case))
+
+
+def copy_changed(source, case, change=None):
+    """A fresh copy of the case source at case (an earlier one removed),
+    edited by change(case) when given, with OpenFOAM's timeInfo added (its
+    CPU time is the studies' cost)."""
+    shutil.rmtree(case, ignore_errors=True)
+    shutil.copytree(source, case)
+    if change:
+        change(case)
+    add_time_info(case)
+
+
+def allrun(case, options):
+    """The case's Allrun with options (a list), its output to log.Allrun;
+    returns the exit code."""
+    with open(os.path.join(case, 'log.Allrun'), 'w') as log:
+        return subprocess.run(['./Allrun'] + options, cwd=case, stdout=log,
+                              stderr=subprocess.STDOUT).returncode
+
+
+def continue_to(case, end, write_interval=None):
+    """Continue the case's solver from its last written time to end (and
+    from then on write every write_interval s, when given). Returns (exit
+    code, the log's name); (0, None) when the case has reached end."""
+    last = float(latest_time(case))
+    if last >= end - 1e-9:
+        return 0, None
+    foam_set(case, 'system/caseSettings', 'endTime', end)
+    if write_interval:
+        foam_set(case, 'system/caseSettings', 'writeInterval', write_interval)
+    name = 'log.scaledMPPICFoam-from-%g' % last
+    with open(os.path.join(case, name), 'w') as log:
+        rc = subprocess.run(['scaledMPPICFoam'], cwd=case, stdout=log,
+                            stderr=subprocess.STDOUT).returncode
+    return rc, name
+
+
 
 ERGUN_WEN_YU = '''        ErgunWenYuDrag
         {

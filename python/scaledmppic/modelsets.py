@@ -49,23 +49,50 @@ def replace_once(path, old, new):
     open(path, 'w').write(text.replace(old, new, 1))
 
 
+def cloud_properties(case):
+    return os.path.join(case, 'constant', 'cloudProperties')
+
+
 def isotropy(case):
-    replace_once(os.path.join(case, 'constant', 'cloudProperties'),
+    replace_once(cloud_properties(case),
                  '    isotropyModel   none;', ISOTROPY)
 
 
 def isotropy_damping(case):
     isotropy(case)
-    replace_once(os.path.join(case, 'constant', 'cloudProperties'),
+    replace_once(cloud_properties(case),
                  '    dampingModel    none;', DAMPING)
+
+
+def set_walls(case, e, mu):
+    """The walls' rebound (restitution e, friction mu) in
+    constant/cloudProperties (ValueError naming the file if it has no walls
+    entry of the localInteraction)."""
+    path = cloud_properties(case)
+    text = open(path).read()
+    new, n = re.subn(r'(\bwalls\s*\{\s*type\s+rebound;\s*)e\s+[^;]+;\s*mu\s+'
+                     r'[^;]+;', r'\g<1>e %g; mu %g;' % (e, mu), text)
+    if n != 1:
+        raise ValueError('%s: no "walls { type rebound; e ..; mu ..; }" '
+                         'entry' % path)
+    open(path, 'w').write(new)
 
 
 def wall_friction(case, e=0.97, mu=0.09):
     """The side walls' rebound of OpenFOAM's Goldschmidt and cyclone
     tutorials (e 0.97, mu 0.09) instead of the elastic, frictionless one."""
-    replace_once(os.path.join(case, 'constant', 'cloudProperties'),
-                 'walls   { type rebound; e 1; mu 0; }',
-                 'walls   { type rebound; e %g; mu %g; }' % (e, mu))
+    set_walls(case, e, mu)
+
+
+def packed_bed_seed(case, seed):
+    """The packed bed's random seed (system/packedBedDict): another draw of
+    the initial parcel positions."""
+    path = os.path.join(case, 'system', 'packedBedDict')
+    text, n = re.subn(r'(?m)^(seed\s+)\d+;', r'\g<1>%d;' % seed,
+                      open(path).read())
+    if n != 1:
+        sys.exit('no "seed N;" in %s: not a packedBed case' % path)
+    open(path, 'w').write(text)
 
 
 def set_inlet(case, factors):
@@ -121,10 +148,6 @@ def wide_bed(case):
     the same static height 0.06 m: 184 000 particles, aspect 0.3
     instead of 0.57."""
     set_settings(case, width=0.2, nx=40)
-
-
-def cloud_properties(case):
-    return os.path.join(case, 'constant', 'cloudProperties')
 
 
 def cell_solids(case):

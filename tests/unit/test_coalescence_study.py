@@ -24,14 +24,18 @@ ASKED = ['case', 'candidate', 'grid', 'n_p', 'method', 'window_s',
 def options(tmp_path, **kw):
     a = dict(bed='1', variant='quick', np=1000, model='similarity',
              candidates=['tutorial'], time=10.0, statsFrom=3.0, window=2.0,
-             fine=0.02, runs=str(tmp_path / 'runs'), out=str(tmp_path / 'out'),
+             fine=0.02, seeds=[1], runs=str(tmp_path / 'runs'),
+             out=str(tmp_path / 'out'),
              reportOnly=True)
     a.update(kw)
     return argparse.Namespace(**a)
 
 
-def kept(out, candidate, n_p, d):
-    r = dict(case='bed1-quick-similarity-np%d-%s' % (n_p, candidate), candidate=candidate,
+def kept(out, candidate, n_p, d, seed=None):
+    """A kept result; without a seed, as kept before seeds were named."""
+    r = dict(case='bed1-quick-similarity-np%d-%s%s' % (
+        n_p, candidate, '' if seed is None else '-seed%d' % seed),
+             candidate=candidate,
              grid='28x200', n_p=n_p, method='similarity', window_s='8-10',
              bubble_d=d, bubbles_by_band=[0, 3, 5, 4, 2], central_share=0.9,
              core_vp_03=0.02, core_vp_03_err=0.004, wall_vp_03=-0.01,
@@ -39,6 +43,8 @@ def kept(out, candidate, n_p, d):
              wall_vp_05=-0.002, wall_vp_05_err=0.003, bed_height=0.55,
              p_rms=120.0, cpu_s_per_sim_s=60.0, grows=False,
              growth_ratio=1.2, darton=[0.01, 0.024, 0.035, 0.046, 0.057])
+    if seed is not None:
+        r['seed'] = seed
     folder = os.path.join(out, 'runs', r['case'])
     os.makedirs(folder)
     json.dump(r, open(os.path.join(folder, 'result.json'), 'w'))
@@ -95,3 +101,18 @@ def test_a_candidate_that_fails_is_a_row_with_its_reason(tmp_path):
     assert [r['outcome'] for r in rows] == [
         'ok', 'failed at 0.0021 s: the gas Courant number 99']
     assert rows[1]['bubble_d_by_band'] == '' and rows[1]['p_rms'] == ''
+
+
+def test_seeds_name_their_runs_and_rows(tmp_path):
+    """Seed 1 (the tutorials' own) keeps the name the first runs had;
+    another seed is a run of its own, a row after seed 1's."""
+    a = options(tmp_path, seeds=[1, 2])
+    assert cs.Case(a, 'tutorial', 1).name == 'bed1-quick-similarity-np1000-tutorial'
+    assert cs.Case(a, 'tutorial', 2).name == \
+        'bed1-quick-similarity-np1000-tutorial-seed2'
+    kept(a.out, 'tutorial', 1000, [None, 0.02, 0.021, 0.022, 0.03])
+    kept(a.out, 'tutorial', 1000, [0.01, 0.02, 0.021, 0.022, 0.03], seed=2)
+    cs.run(a)
+    rows = list(csv.DictReader(open(os.path.join(a.out, 'summary.csv'))))
+    assert [(r['candidate'], r['seed']) for r in rows] == [
+        ('tutorial', '1'), ('tutorial', '2')]

@@ -155,3 +155,16 @@ def test_no_path_hacks():
                     if word in text:
                         hits.append((os.path.relpath(path, ROOT), word))
     assert not hits, hits
+
+
+@pytest.mark.parametrize('command', ['validation/lateralSeeding',
+                                     'validation/coalescenceStudy'])
+@pytest.mark.parametrize('bad', ['-1', 'two', '1.5'])
+def test_a_seed_that_is_not_a_whole_number_is_refused(command, bad):
+    p = subprocess.run([sys.executable, os.path.join(ROOT, command),
+                        '-seeds', '1', bad, '-reportOnly'],
+                       capture_output=True, text=True,
+                       env=dict(os.environ, PYTHONPATH=os.path.join(ROOT,
+                                                                   'python')))
+    assert p.returncode == 2
+    assert '-seeds' in p.stderr and 'whole number >= 0' in p.stderr

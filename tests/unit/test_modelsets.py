@@ -5,6 +5,7 @@
 # message naming the file when the case is not the tutorial it edits.
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
+import json
 import os
 import re
 import shutil
@@ -138,3 +139,39 @@ def test_every_lateral_seeding_candidate_edits_the_reference_bed(tmp_path):
                                    'system/caseSettings')
                        if text(str(c), f) != text(TUTORIAL, f)]
             assert changed, name
+
+
+def test_the_seed_changes_the_packed_bed_only(case):
+    before = text(case, 'system', 'packedBedDict')
+    ms.packed_bed_seed(case, 7)
+    after = text(case, 'system', 'packedBedDict')
+    assert re.search(r'(?m)^seed\s+7;', after)
+    assert before.replace(re.search(r'(?m)^seed\s+\d+;', before).group(0),
+                          'seed            7;') == after
+
+
+def test_walls_without_a_rebound_entry_are_named(case):
+    path = os.path.join(case, 'constant', 'cloudProperties')
+    t = text(case, 'constant', 'cloudProperties')
+    open(path, 'w').write(t.replace('walls   { type rebound;',
+                                    'walls   { type stick;'))
+    with pytest.raises(ValueError) as e:
+        ms.set_walls(case, 0.9, 0.1)
+    assert 'cloudProperties' in str(e.value)
+
+
+def test_lateral_seeding_names_a_seeded_run_and_reads_old_results(tmp_path):
+    """Seed 1 keeps the folder the first runs had; a result kept without
+    a seed is seed 1's."""
+    assert lateralseeding.run_label('fastGas', 1) == 'fastGas'
+    assert lateralseeding.run_label('fastGas', 3) == 'fastGas-seed3'
+    for label, seed in (('fastGas', None), ('fastGas-seed3', 3),
+                        ('tutorial', None)):
+        os.makedirs(tmp_path / label)
+        r = dict(candidate=label.split('-')[0], from_s=1.0, to_s=3.0)
+        if seed:
+            r['seed'] = seed
+        json.dump(r, open(tmp_path / label / 'result-1-3.json', 'w'))
+    every = lateralseeding.kept_results(str(tmp_path))
+    assert [(r['candidate'], r['seed']) for r in every] == [
+        ('tutorial', 1), ('fastGas', 1), ('fastGas', 3)]

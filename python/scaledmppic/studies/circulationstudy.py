@@ -16,6 +16,7 @@ from ..foamio import dict_number
 from ..runmeasures import core_annulus
 from ..commands import UsageError
 from .. import ROOT, twophase
+from .. import modelsets as ms
 
 HERE = os.path.join(ROOT, 'validation')
 
@@ -43,19 +44,6 @@ def density_keeping_umf(rho_p0, d_p0, d_p, u_g):
         else:
             hi = mid
     return 0.5*(lo + hi)
-
-
-def set_walls(case, e, mu):
-    """The walls' rebound in constant/cloudProperties (ValueError naming the
-    file if it has no walls entry of the localInteraction)."""
-    path = os.path.join(case, 'constant', 'cloudProperties')
-    text = open(path).read()
-    new, n = re.subn(r'(\bwalls\s*\{\s*type\s+rebound;\s*)e\s+[^;]+;\s*mu\s+'
-                     r'[^;]+;', r'\g<1>e %g; mu %g;' % (e, mu), text)
-    if n != 1:
-        raise ValueError('%s: no "walls { type rebound; e ..; mu ..; }" '
-                         'entry' % path)
-    open(path, 'w').write(new)
 
 
 def set_particles(case, d_p, rho_p):
@@ -118,7 +106,7 @@ def run(a):
     if 'wallFriction' in a.causes:
         def friction(case):
             hd1(case)
-            set_walls(case, a.restitution, a.friction)
+            ms.set_walls(case, a.restitution, a.friction)
         runs['wallFriction'] = (run('wallFriction', a.np,
                                     os.path.join(out, 'runs'), friction),
                                 a.np, d_p0, rho_p0, a.restitution, a.friction)

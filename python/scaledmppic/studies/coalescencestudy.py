@@ -6,7 +6,6 @@
 import csv
 import json
 import os
-import shutil
 import subprocess
 
 import numpy as np
@@ -43,7 +42,7 @@ SUMMARY = ['case', 'candidate', 'grid', 'n_p', 'method', 'window_s',
            # beyond the columns asked: what the verdicts rest on
            'bubbling', 'bubbles_by_band', 'growth_ratio', 'growth_confidence',
            'grows', 'darton_by_band', 'core_annulus_03', 'core_annulus_05',
-           'bed_height_error', 'p_rms_error', 'stats_s']
+           'bed_height_error', 'p_rms_error', 'stats_s', 'seed']
 
 
 class RunFailed(Exception):
@@ -55,11 +54,13 @@ class Case:
     run with coarse writes to the fine window, then continued with fine
     writes (the snapshots the bubble tracking pairs) to the end."""
 
-    def __init__(self, a, candidate):
-        self.a, self.candidate = a, candidate
-        # the run by bed, grid variant, method, n_p and candidate
-        self.name = '%s-%s-%s-np%d-%s' % (sweep.bed_tag(a.bed), a.variant,
-                                          a.model, a.np, candidate)
+    def __init__(self, a, candidate, seed=1):
+        self.a, self.candidate, self.seed = a, candidate, seed
+        # the run by bed, grid variant, method, n_p, candidate and the
+        # packed bed's seed (unnamed for 1, the tutorials' own)
+        self.name = '%s-%s-%s-np%d-%s%s' % (
+            sweep.bed_tag(a.bed), a.variant, a.model, a.np, candidate,
+            '' if seed == 1 else '-seed%d' % seed)
         self.case = os.path.join(a.runs, self.name)
         self.kept = os.path.join(a.out, 'runs', self.name, 'result.json')
         self.fine_from = a.time - a.window
@@ -69,51 +70,37 @@ class Case:
             return json.load(open(self.kept))
         return None
 
-    def _set(self, end, interval):
-        for key, value in (('endTime', end), ('writeInterval', interval)):
-            fc.foam_set(self.case, 'system/caseSettings', key, value)
+    def change(self, case):
+        """The candidate's change, the seed, and the averages (fieldAverage)
+        from -statsFrom: the blocks of runmeasures count from there."""
+        if CANDIDATES[self.candidate]:
+            CANDIDATES[self.candidate](case)
+        ms.packed_bed_seed(case, self.seed)
+        fc.foam_set(case, 'system/caseSettings',
+                    '%s/statsStart' % self.a.variant, self.a.statsFrom)
 
     def run(self):
         """Make the case (or continue it from its last written time) and
         run it to the end."""
         a = self.a
-        if not os.path.isdir(self.case) or not [
-                t for t in time_dirs(self.case) if float(t) > 0]:
-            shutil.rmtree(self.case, ignore_errors=True)
-            shutil.copytree(sweep.tutorial_dir(a.bed), self.case)
-            change = CANDIDATES[self.candidate]
-            if change:
-                change(self.case)
-            fc.add_time_info(self.case)
-            # the averages (fieldAverage) from -statsFrom: the blocks of
-            # runmeasures count from there
-            fc.foam_set(self.case, 'system/caseSettings',
-                        '%s/statsStart' % a.variant, a.statsFrom)
+        if not fc.has_run(self.case):
+            fc.copy_changed(sweep.tutorial_dir(a.bed), self.case, self.change)
             print('coalescenceStudy: %s: running to %g s in %s'
-                  % (self.candidate, self.fine_from, self.case), flush=True)
-            rc = subprocess.run(
-                ['./Allrun', '-' + a.variant, '-np', str(a.np), '-model',
-                 a.model, '-endTime', repr(self.fine_from), '-noPlots'],
-                cwd=self.case, stdout=open(os.path.join(
-                    self.case, 'log.Allrun'), 'w'),
-                stderr=subprocess.STDOUT).returncode
+                  % (self.name, self.fine_from, self.case), flush=True)
+            rc = fc.allrun(self.case, ['-' + a.variant, '-np', str(a.np),
+                                       '-model', a.model, '-endTime',
+                                       repr(self.fine_from), '-noPlots'])
             if rc:
                 self.failed(rc, 'log.Allrun')
         for end, interval in ((self.fine_from, None), (a.time, a.fine)):
             last = float(fc.latest_time(self.case))
             if last >= end - 1e-9:
                 continue
-            self._set(end, interval or case_setting(self.case,
-                                                     'writeInterval'))
             print('coalescenceStudy: %s: continuing from %g to %g s'
-                  % (self.candidate, last, end), flush=True)
-            log = os.path.join(self.case, 'log.scaledMPPICFoam-from-%g'
-                               % last)
-            rc = subprocess.run(['scaledMPPICFoam'], cwd=self.case,
-                                stdout=open(log, 'w'),
-                                stderr=subprocess.STDOUT).returncode
+                  % (self.name, last, end), flush=True)
+            rc, log = fc.continue_to(self.case, end, interval)
             if rc:
-                self.failed(rc, os.path.basename(log))
+                self.failed(rc, log)
 
     def failed(self, rc, log):
         """Raise RunFailed with what the divergence guard said (or the exit
@@ -139,7 +126,7 @@ class Case:
                              'an earlier -statsFrom)' % (self.candidate, e))
         rho = rm.gas_density(self.case)
         coal = b.get('coalescence') or {}
-        out = dict(case=self.name, candidate=self.candidate,
+        out = dict(case=self.name, candidate=self.candidate, seed=self.seed,
                    grid='%dx%d' % (case_setting(self.case, 'nx'),
                                    case_setting(self.case, 'ny')),
                    n_p=a.np, method=a.model,
@@ -186,6 +173,7 @@ def summary_row(r):
     row = {k: ('%.4g' % r[k] if isinstance(r.get(k), float) else r.get(k))
            for k in SUMMARY}
     row['outcome'] = r.get('outcome', 'ok')
+    row['seed'] = r.get('seed', 1)      # kept before seeds were named: 1
     row['bubble_d_by_band'] = joined(r.get('bubble_d'))
     row['bubbles_by_band'] = joined(r.get('bubbles_by_band'))
     row['darton_by_band'] = joined(r.get('darton'))
@@ -201,7 +189,8 @@ def kept_results(out):
     order = list(CANDIDATES)
     return sorted(res, key=lambda r: (r['grid'], r['n_p'],
                                       order.index(r['candidate'])
-                                      if r['candidate'] in order else 99))
+                                      if r['candidate'] in order else 99,
+                                      r.get('seed', 1)))
 
 
 def write_summary(out, results):
@@ -230,19 +219,20 @@ def run(a):
     """validation/coalescenceStudy: what the command does with its options a."""
     check(a)
     os.makedirs(a.out, exist_ok=True)
-    for c in a.candidates:
-        case = Case(a, c)
+    for c, seed in [(c, s) for c in a.candidates for s in a.seeds]:
+        case = Case(a, c, seed)
         if case.result() or a.reportOnly:
             continue
         try:
             case.run()
         except RunFailed as e:
             # a result too: the candidate cannot run this bed
-            res = dict(case=case.name, candidate=c, grid='%dx%d' % (
-                case_setting(case.case, 'nx'), case_setting(case.case, 'ny')),
-                n_p=a.np, method=a.model, outcome=str(e))
+            res = dict(case=case.name, candidate=c, seed=seed,
+                       grid='%dx%d' % (case_setting(case.case, 'nx'),
+                                       case_setting(case.case, 'ny')),
+                       n_p=a.np, method=a.model, outcome=str(e))
             case.save(res)
-            print('coalescenceStudy: %s: %s' % (c, e), flush=True)
+            print('coalescenceStudy: %s: %s' % (case.name, e), flush=True)
             write_summary(a.out, kept_results(a.out))
             continue
         res = case.measure()
@@ -250,7 +240,7 @@ def run(a):
         case.save(res)
         print('coalescenceStudy: %s: bubbles %s by fifth (m), grows %s '
               '(%.2f), core-annulus at 0.3 / 0.5 m %s / %s'
-              % (c, joined(res['bubble_d'], 3), res['grows'],
+              % (case.name, joined(res['bubble_d'], 3), res['grows'],
                  res['growth_ratio'] or float('nan'),
                  res.get('core_annulus_03'), res.get('core_annulus_05')),
               flush=True)

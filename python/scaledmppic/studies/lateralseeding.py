@@ -6,7 +6,6 @@
 import csv
 import json
 import os
-import shutil
 import subprocess
 import sys
 import numpy as np
@@ -28,31 +27,52 @@ CANDIDATES = {'tutorial': None, 'isotropy': ms.isotropy,
               'explicitIsotropy': ms.explicit_isotropy}
 
 
-def make_and_run(case, candidate, end_time, source):
+def make_and_run(case, candidate, end_time, source, seed=None):
     """A copy of source (the tutorial) at n_p 1 with the candidate's
-    change, run to end_time by its Allrun (OpenFOAM's timeInfo added for the CPU time); a case run
-    to an earlier time is continued from its last written time; nothing to
-    do when the case has reached end_time."""
-    fresh = not os.path.isdir(case)
-    if fresh:
-        shutil.copytree(source, case)
-        if CANDIDATES[candidate]:
-            CANDIDATES[candidate](case)
-        fc.add_time_info(case)
-    done = [t for t in time_dirs(case) if float(t) > 0]
-    if done and float(done[-1]) >= end_time - 1e-9:
-        return
-    print('lateralSeeding: running %s to %g s in %s' % (candidate, end_time,
-                                                        case), flush=True)
-    if fresh or not done:
-        subprocess.run(['./Allrun', '-np', '1', '-endTime', str(end_time),
-                        '-noPlots'], cwd=case, check=True,
-                       stdout=open(os.path.join(case, 'log.Allrun'), 'w'),
-                       stderr=subprocess.STDOUT)
+    change (and the packed bed's seed, when given), run to end_time by its
+    Allrun; a case run to an earlier time is continued from its last
+    written time; nothing to do when the case has reached end_time."""
+    if fc.has_run(case):
+        print('lateralSeeding: %s: continuing to %g s in %s'
+              % (candidate, end_time, case), flush=True)
+        rc, log = fc.continue_to(case, end_time)
     else:
-        fc.foam_set(case, 'system/caseSettings', 'endTime', end_time)
-        fc.run(['scaledMPPICFoam'], cwd=case, timeout=24*3600,
-               log='log.scaledMPPICFoam-from-%s' % done[-1])
+        def change(c):
+            if CANDIDATES[candidate]:
+                CANDIDATES[candidate](c)
+            if seed is not None:
+                ms.packed_bed_seed(c, seed)
+        fc.copy_changed(source, case, change)
+        print('lateralSeeding: running %s to %g s in %s'
+              % (candidate, end_time, case), flush=True)
+        rc, log = fc.allrun(case, ['-np', '1', '-endTime', str(end_time),
+                                   '-noPlots']), 'log.Allrun'
+    if rc:
+        sys.exit('lateralSeeding: %s stopped (exit %d): see %s in %s'
+                 % (candidate, rc, log, case))
+
+
+def run_label(candidate, seed):
+    """A run's folder: the candidate, and its seed unless it is 1 (the
+    tutorials' own packedBedDict seed, that the first runs were made with)."""
+    return candidate if seed == 1 else '%s-seed%d' % (candidate, seed)
+
+
+def kept_results(kept):
+    """Every kept window's result in the folder kept, by window, candidate
+    and seed (a result kept before seeds were named has seed 1)."""
+    every = []
+    for label in sorted(os.listdir(kept)):
+        folder = os.path.join(kept, label)
+        for name in sorted(os.listdir(folder)) if os.path.isdir(folder) else []:
+            if name.startswith('result-') and name.endswith('.json'):
+                r = json.load(open(os.path.join(folder, name)))
+                r.setdefault('seed', 1)
+                if r['candidate'] in CANDIDATES:
+                    every.append(r)
+    every.sort(key=lambda r: (r['from_s'], list(CANDIDATES).index(
+        r['candidate']), r['seed']))
+    return every
 
 
 def window_name(t0, t1):
@@ -123,36 +143,31 @@ def run(a):
     results = {}
     window = window_name(a.t0, a.time)
     for c in a.candidates:
-        res = os.path.join(kept, c, 'result-%s.json' % window)
-        if os.path.exists(res):
-            results[c] = json.load(open(res))
-            continue
-        if a.reportOnly:
-            continue
-        case = os.path.join(a.runs, c)
-        make_and_run(case, c, a.time, a.case)
-        r = measure(case, a.t0, a.time)
-        r['candidate'] = c
-        os.makedirs(os.path.dirname(res), exist_ok=True)
-        json.dump(r, open(res, 'w'), indent=1)
-        results[c] = r
+        for seed in a.seeds:
+            label = run_label(c, seed)
+            res = os.path.join(kept, label, 'result-%s.json' % window)
+            if os.path.exists(res):
+                results[label] = json.load(open(res))
+                continue
+            if a.reportOnly:
+                continue
+            case = os.path.join(a.runs, label)
+            make_and_run(case, c, a.time, a.case, seed)
+            r = measure(case, a.t0, a.time)
+            r.update(candidate=c, seed=seed)
+            os.makedirs(os.path.dirname(res), exist_ok=True)
+            json.dump(r, open(res, 'w'), indent=1)
+            results[label] = r
     if not results:
         sys.exit('lateralSeeding: no result yet in %s' % kept)
-    cols = ['candidate', 'from_s', 'to_s', 'bubbling',
+    cols = ['candidate', 'seed', 'from_s', 'to_s', 'bubbling',
             'snapshots_with_bubbles', 'snapshots', 'bubbles_per_snapshot',
             'pairs_with_rising_bubble', 'snapshot_pairs',
             'bubble_diameter_median', 'bubble_diameter_max',
             'rising_share_central_half', 'rise_velocity_median',
             'pressure_rms_Pa', 'pressure_frequency_Hz', 'pressure_peak_share',
             'mean_bed_height_m', 'cpu_s_per_sim_s', 'wall_s_per_sim_s']
-    every = []
-    for c in CANDIDATES:
-        folder = os.path.join(kept, c)
-        for name in sorted(os.listdir(folder)) if os.path.isdir(folder) else []:
-            if name.startswith('result-') and name.endswith('.json'):
-                every.append(json.load(open(os.path.join(folder, name))))
-    every.sort(key=lambda r: (r['from_s'], list(CANDIDATES).index(
-        r['candidate'])))
+    every = kept_results(kept)
     with open(os.path.join(a.out, 'summary.csv'), 'w', newline='') as f:
         w = csv.DictWriter(f, fieldnames=cols, extrasaction='ignore')
         w.writeheader()
@@ -169,7 +184,7 @@ def run(a):
                                 r['pressure_peak_share']))
     # the window's charts show every candidate kept for it, not only the
     # ones of this call
-    plots(a, {r['candidate']: r for r in every
+    plots(a, {run_label(r['candidate'], r['seed']): r for r in every
               if abs(r['from_s'] - a.t0) < 1e-9 and abs(r['to_s'] - a.time) < 1e-9})
 
 
