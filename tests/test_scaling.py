@@ -313,3 +313,26 @@ def test_bad_scaling_input_is_a_clear_error(tmp_path, edit, expect):
     for word in expect:
         assert word in err, word
     assert 'Segmentation' not in out and 'sigsegv' not in out.lower()
+
+
+@pytest.mark.quick
+def test_the_start_up_report_gives_the_parcels_per_cell(tmp_path):
+    """The scaling report's parcels per occupied cell: at the start, the
+    packed bed's, at most alpha_s/phi_1 (the emulsion's count; fewer where
+    the top row is partly filled); in a bed twice as deep at the same n_p,
+    phi_1 halves and the count doubles (the depth study's lever)."""
+    figures = []
+    for depth in (0.002, 0.004):
+        case = fc.make_bed(str(tmp_path/('depth%g' % depth)), end_time=2e-4,
+                           settings={'depth': depth})
+        _, out = fc.run(['scaledMPPICFoam'], cwd=case,
+                        log='log.scaledMPPICFoam')
+        phi = float(re.search(r'largest fill of one parcel phi_1 = (\S+)',
+                              out).group(1))
+        ppc = float(re.search(r'parcels per occupied cell \(mean\) = (\S+)',
+                              out).group(1))
+        assert 0.8*0.55/phi < ppc <= 1.01*0.55/phi, (phi, ppc)
+        figures.append((phi, ppc))
+    (phi1, ppc1), (phi2, ppc2) = figures
+    assert phi2 == pytest.approx(phi1/2, rel=1e-6)
+    assert ppc2 == pytest.approx(2*ppc1, rel=0.08)

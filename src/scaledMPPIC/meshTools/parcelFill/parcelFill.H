@@ -22,9 +22,12 @@ Description
 
         phi_1 = n_p V_p / V_cell,
 
-    with the n_p, d_p and cell size (solvedCellSize) of that parcel, and the
+    with the n_p, d_p and cell size (solvedCellSize) of that parcel, the
     largest equivalent diameter k d_p (k = n_p^(1/3), paper Eq. 31) against
-    the size of its cell. The one place where these figures are computed:
+    the size of its cell, and the mean number of parcels in the cells that
+    hold any. At the start (the packed bed) that is the emulsion's parcels
+    per cell, about eps_s/phi_1: the figure the error against n_p = 1
+    followed on the reference bed, at any k (doc/physics.md section 5). The one place where these figures are computed:
     the scaling report of the cloud and the divergence guard's diagnosis
     read them from here.
 
@@ -43,6 +46,7 @@ Usage
 #include "solvedCellSize.H"
 #include "string.H"
 #include "OStringStream.H"
+#include "bitSet.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -69,6 +73,9 @@ public:
 
     //- The largest k d_p / cell size of any parcel
     scalar largestSizeRatio;
+
+    //- The mean number of parcels in the cells that hold any
+    scalar parcelsPerCell;
 
 
     //- Construct from the parcels of the cloud (collective in parallel)
@@ -123,11 +130,14 @@ parcelFill::parcelFill(const CloudType& cloud)
     nParticle(0),
     d(0),
     cellSize(0),
-    largestSizeRatio(0)
+    largestSizeRatio(0),
+    parcelsPerCell(0)
 {
     const auto& mesh = cloud.mesh();
+    bitSet occupied(mesh.nCells());
     for (const auto& p : cloud)
     {
+        occupied.set(p.cell());
         const scalar h = solvedCellSize(mesh, p.cell());
         const scalar phi = p.nParticle()*p.volume()/mesh.V()[p.cell()];
         if (phi > phi1)
@@ -150,6 +160,9 @@ parcelFill::parcelFill(const CloudType& cloud)
     d = fullest.y();
     cellSize = fullest.z();
     reduce(largestSizeRatio, maxOp<scalar>());
+
+    const label nOccupied = returnReduce(occupied.count(), sumOp<label>());
+    parcelsPerCell = nOccupied ? scalar(nParcels)/nOccupied : 0;
 }
 
 } // End namespace Foam

@@ -166,7 +166,9 @@ void Foam::ScalingModel<CloudType>::report() const
         << "    smallest cell size (m)           = " << hMin << nl
         << "    largest k d_p / cell size        = "
         << fill.largestSizeRatio << nl
-        << "    largest fill of one parcel phi_1 = " << fill.phi1 << nl;
+        << "    largest fill of one parcel phi_1 = " << fill.phi1 << nl
+        << "    parcels per occupied cell (mean) = " << fill.parcelsPerCell
+        << nl;
 
     if (fill.largestSizeRatio >= 1)
     {

@@ -159,7 +159,8 @@ public:
         tmp<scalarField> cellFactor() const;
 
         //- Print n_p, k, the equivalent diameter k d_p against the cell
-        //  size, and the largest fill of one parcel phi_1 = n_p V_p/V_cell,
+        //  size, the largest fill of one parcel phi_1 = n_p V_p/V_cell and
+        //  the parcels per occupied cell,
         //  with a warning where the classic method is known to fail
         void report() const;
 };
