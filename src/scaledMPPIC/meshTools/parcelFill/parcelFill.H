@@ -27,9 +27,9 @@ Description
     the size of its cell, and the mean number of parcels in the cells that
     hold any. At the start (the packed bed) that is the emulsion's parcels
     per cell, about eps_s/phi_1: the figure the error against n_p = 1
-    followed on the reference bed, at any k (doc/physics.md section 5). The one place where these figures are computed:
-    the scaling report of the cloud and the divergence guard's diagnosis
-    read them from here.
+    followed on the reference bed at k 3 to 5 (doc/physics.md section 5).
+    The one place where these figures are computed: the scaling report of
+    the cloud and the divergence guard's diagnosis read them from here.
 
 Usage
     \verbatim
