@@ -377,6 +377,74 @@ def write_timestep(out, folders):
     return rows
 
 
+EXPONENT = ['exponent', 'n_p', 'metric', 'method', 'seeds', 'error',
+            'error_90', 'source']
+
+
+def write_exponent(out, folders):
+    """exponent.csv and exponent.png in out: each metric's error against
+    n_p 1 as a function of the exponent m of 1/k^m (none is m 0,
+    similarity m 1, power:M m M), from the long summaries of out and of
+    folders (each against the same n_p 1 runs), at the adaptive step; a
+    result copied into several folders once."""
+    rows, seen = [], set()
+    for folder in [out] + list(folders):
+        with open(os.path.join(folder, 'summary.csv')) as f:
+            for r in csv.DictReader(f):
+                if (r['method'] == 'reference' or r['exponent'] == ''
+                        or r.get('step', 'adaptive') != 'adaptive'):
+                    continue
+                key = (r['exponent'], r['n_p'], r['metric'])
+                if key in seen:
+                    continue
+                seen.add(key)
+                rows.append(dict(exponent=float(r['exponent']),
+                                 n_p=int(r['n_p']), metric=r['metric'],
+                                 method=r['method'], seeds=r['seeds'],
+                                 error=r['error'], error_90=r['error_90'],
+                                 source=os.path.basename(
+                                     os.path.normpath(folder))))
+    rows.sort(key=lambda r: (r['metric'], r['n_p'], r['exponent']))
+    write_table(os.path.join(out, 'exponent.csv'), EXPONENT, rows)
+    plot_exponent(out, rows)
+    return rows
+
+
+def plot_exponent(out, rows):
+    """Every metric's error against m, a line per n_p, bars: 90%."""
+    try:
+        import matplotlib
+        matplotlib.use('Agg')
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return
+    metrics = sorted({r['metric'] for r in rows})
+    if not metrics:
+        return
+    cols = 3
+    fig, axes = plt.subplots((len(metrics) + cols - 1)//cols, cols,
+                             figsize=(11, 3*((len(metrics) + cols - 1)//cols)),
+                             squeeze=False)
+    for ax, metric in zip(axes.flat, metrics):
+        for n_p in sorted({r['n_p'] for r in rows if r['metric'] == metric}):
+            pts = [r for r in rows if r['metric'] == metric
+                   and r['n_p'] == n_p and r['error'] != '']
+            ax.errorbar([r['exponent'] for r in pts],
+                        [float(r['error']) for r in pts],
+                        yerr=[float(r['error_90'] or 0) for r in pts],
+                        marker='o', capsize=3, label='n_p %d' % n_p)
+        ax.set_title(metric, fontsize=9)
+        ax.set_xlabel('m (the force times 1/k^m)', fontsize=8)
+        ax.legend(fontsize=7)
+    for ax in list(axes.flat)[len(metrics):]:
+        ax.axis('off')
+    fig.suptitle('error against n_p 1 by exponent (0: classic, 1: the '
+                 'paper\'s scaling)')
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, 'exponent.png'), dpi=90)
+    plt.close(fig)
+
+
 def min_seed(results):
     seeds = [r.get('seed') for r in results if r.get('seed') is not None]
     return min(seeds) if seeds else None

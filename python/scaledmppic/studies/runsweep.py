@@ -244,6 +244,9 @@ def run(a):
     if results and a.bed in REFERENCE_BEDS:
         try:
             reference.write(results, a.out, settings)
+            if a.exponentOf:
+                reference.write_exponent(a.out, [os.path.abspath(d)
+                                                 for d in a.exponentOf])
             if a.timestepOf:
                 reference.write_timestep(a.out, [os.path.abspath(d)
                                                  for d in a.timestepOf])
