@@ -411,7 +411,8 @@ def write_exponent(out, folders):
 
 
 def plot_exponent(out, rows):
-    """Every metric's error against m, a line per n_p, bars: 90%."""
+    """Every metric's error against m, a line per n_p run at three
+    exponents or more (the others are the study's m 0 and 1), bars: 90%."""
     try:
         import matplotlib
         matplotlib.use('Agg')
@@ -429,6 +430,8 @@ def plot_exponent(out, rows):
         for n_p in sorted({r['n_p'] for r in rows if r['metric'] == metric}):
             pts = [r for r in rows if r['metric'] == metric
                    and r['n_p'] == n_p and r['error'] != '']
+            if len(pts) < 3:
+                continue
             ax.errorbar([r['exponent'] for r in pts],
                         [float(r['error']) for r in pts],
                         yerr=[float(r['error_90'] or 0) for r in pts],
