@@ -1,7 +1,9 @@
 # -----------------------------------------------------------------------------
-# The reference study's step-convergence table (timestep.csv, -timestepOf):
-# each method's errors at every step side by side, a result copied into
-# several report folders listed once, the n_p 1 rows left out.
+# The reference study's tables across report folders: the step-convergence
+# table (timestep.csv, -timestepOf), each method's errors at every step side
+# by side, and the exponent table (exponent.csv, -exponentOf), each error
+# by the exponent m; a result copied into several folders listed once, the
+# n_p 1 rows left out (and the fixed-step runs from the exponent table).
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
 import csv
@@ -14,14 +16,17 @@ COLS = ['method', 'exponent', 'n_p', 'k', 'seeds', 'step', 'deltaT_mean',
         'cpu_s_per_sim_s', 'outcome']
 
 
-def summary(folder, rows):
+def summary(folder, rows, exponents=None):
+    """A long summary.csv: rows of (method, n_p, step, deltaT, error), the
+    exponent column from exponents (by method; '' without)."""
     os.makedirs(folder)
     with open(os.path.join(folder, 'summary.csv'), 'w', newline='') as f:
         w = csv.writer(f)
         w.writerow(COLS)
         for method, n_p, step, dt, error in rows:
-            w.writerow([method, '', n_p, '', 3, step, dt, 'axial_eps_s', error,
-                        0.001, '', '', 10, 'ok'])
+            w.writerow([method, (exponents or {}).get(method, ''), n_p, '', 3,
+                        step, dt, 'axial_eps_s', error, 0.001, '', '', 10,
+                        'ok'])
 
 
 def test_steps_side_by_side_and_copies_once(tmp_path):
@@ -40,3 +45,30 @@ def test_steps_side_by_side_and_copies_once(tmp_path):
                    ('similarity', 'fixed 0.000481', '0.024', 'scaled-half')]
     with open(os.path.join(out, 'timestep.csv')) as f:
         assert len(list(csv.DictReader(f))) == 3
+
+
+M = {'none': '0', 'similarity': '1', 'power-m0.5': '0.5', 'power-m2': '2'}
+
+
+def test_errors_by_exponent_in_order_and_copies_once(tmp_path):
+    study, power = str(tmp_path / 'reference'), str(tmp_path / 'exponent')
+    summary(study, [('reference', 1, 'adaptive', 6.6e-4, 0.001),
+                    ('none', 27, 'adaptive', 6.6e-4, 0.026),
+                    ('similarity', 27, 'adaptive', 9.6e-4, 0.020),
+                    ('none', 27, 'fixed 0.00096', 9.6e-4, 0.024),
+                    ('similarity', 125, 'adaptive', 9.0e-4, 0.046)], M)
+    # the power runs' folder holds a copy of the study's classic result
+    summary(power, [('reference', 1, 'adaptive', 6.6e-4, 0.001),
+                    ('none', 27, 'adaptive', 6.6e-4, 0.026),
+                    ('power-m2', 27, 'adaptive', 9.6e-4, 0.030),
+                    ('power-m0.5', 27, 'adaptive', 8.0e-4, 0.022)], M)
+    rows = reference.write_exponent(study, [power])
+    got = [(r['n_p'], r['exponent'], r['error'], r['source']) for r in rows]
+    assert got == [(27, 0.0, '0.026', 'reference'),
+                   (27, 0.5, '0.022', 'exponent'),
+                   (27, 1.0, '0.02', 'reference'),
+                   (27, 2.0, '0.03', 'exponent'),
+                   (125, 1.0, '0.046', 'reference')]
+    with open(os.path.join(study, 'exponent.csv')) as f:
+        assert len(list(csv.DictReader(f))) == 5
+    assert os.path.exists(os.path.join(study, 'exponent.png'))
