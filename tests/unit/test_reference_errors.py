@@ -135,17 +135,23 @@ def test_an_over_packed_run_is_named():
 
 
 def test_cost_at_equal_error_interpolates_the_classic_curve():
+    """In CPU time: the wall times (here all 100 s, as if the runs had
+    shared the cores) play no part."""
     rows = [dict(method='none', n_p=8, outcome='ok', error_axial=0.01,
-                 wall_s_per_sim_s=64.0),
+                 cpu_s_per_sim_s=64.0, wall_s_per_sim_s=100.0),
             dict(method='none', n_p=27, outcome='ok', error_axial=0.03,
-                 wall_s_per_sim_s=16.0),
+                 cpu_s_per_sim_s=16.0, wall_s_per_sim_s=100.0),
             dict(method='similarity', n_p=27, outcome='ok', error_axial=0.02,
-                 wall_s_per_sim_s=10.0),
+                 cpu_s_per_sim_s=10.0, wall_s_per_sim_s=100.0),
             dict(method='similarity', n_p=64, outcome='ok', error_axial=0.05,
-                 wall_s_per_sim_s=5.0)]
+                 cpu_s_per_sim_s=5.0, wall_s_per_sim_s=100.0)]
     pairs = ref.cost_at_equal_error(rows)
     # halfway in error between 64 and 16 s: sqrt(64 * 16) = 32 s in log cost
     assert pairs == [(27, 0.02, 10.0, pytest.approx(32.0))]
+    # within 2x a floor of 0.015 (0.03): classic n_p 27, scaled n_p 27
+    (_, _, c, s), = [x for x in ref.equal_error_costs(rows, 0.015)
+                     if x[0] == 2.0]
+    assert (c['n_p'], s['n_p']) == (27, 27)
 
 
 def test_packing_limit_of_the_selected_model(tmp_path):

@@ -466,6 +466,12 @@ def outcome(runs):
 
 
 
+# the cost the equal-error comparisons and the speed-accuracy chart use:
+# CPU s per simulated s (the solver's processes, bash's times); wall time is
+# inflated unevenly when runs share the cores
+COST = 'cpu_s_per_sim_s'
+
+
 def equal_error_costs(rows, floor):
     """For errors of 1.5, 2 and 3 times the floor: the cheapest completed
     n_p of each method within it, and the cost ratio classic/scaled."""
@@ -477,18 +483,18 @@ def equal_error_costs(rows, floor):
             within = [r for r in rows if r['method'] == m and r['outcome'] == 'ok'
                       and r.get('error_axial') is not None
                       and r['error_axial'] <= limit]
-            best[m] = min(within, key=lambda r: r['wall_s_per_sim_s'],
+            best[m] = min(within, key=lambda r: r[COST],
                           default=None)
         out.append((factor, limit, best['none'], best['similarity']))
     return out
 
 
 def interpolated_cost(runs, error):
-    """The wall time per simulated second at which the runs (one method,
+    """The CPU time per simulated second at which the runs (one method,
     sorted by n_p) would reach the axial error, interpolated linearly in the
     error and in log cost between the two runs whose errors bracket it;
     None outside their range."""
-    pts = [(r['error_axial'], r['wall_s_per_sim_s']) for r in runs]
+    pts = [(r['error_axial'], r[COST]) for r in runs]
     for (e0, c0), (e1, c1) in zip(pts, pts[1:]):
         if min(e0, e1) <= error <= max(e0, e1) and e0 != e1:
             w = (error - e0)/(e1 - e0)
@@ -509,7 +515,7 @@ def cost_at_equal_error(rows):
     for r in curve('similarity'):
         c = interpolated_cost(classic, r['error_axial'])
         if c:
-            out.append((r['n_p'], r['error_axial'], r['wall_s_per_sim_s'], c))
+            out.append((r['n_p'], r['error_axial'], r[COST], c))
     return out
 
 
@@ -637,7 +643,7 @@ def report_lines(results, rows, ref, settings):
     lines += ['', 'The reference row is each n_p = 1 seed against the mean '
               'of the other seeds: the error that noise alone gives (the '
               'floor). Charts: `reference-speed-accuracy.png` (axial error '
-              'against wall time, bars: seed spread), `reference-errors.png` '
+              'against CPU time, bars: seed spread), `reference-errors.png` '
               '(every error against n_p), `reference-profiles.png` (axial), '
               '`reference-lateral.png` (eps_s and v_p across the width).', '']
     lines += closer_lines(closer_table(long_rows(rows)))
@@ -716,17 +722,16 @@ def reading(rows, floor):
             how = 'one seed each: no interval'
         closer = 'scaled' if es < ec else 'classic'
         out.append('- n_p %d (k %.1f): axial error classic %.4f, scaled %.4f; '
-                   'the %s method is closer, %s; cost %.1f and %.1f wall s '
+                   'the %s method is closer, %s; cost %.1f and %.1f CPU s '
                    'per simulated s.' % (n_p, c['k'], ec, es, closer, how,
-                                          c['wall_s_per_sim_s'],
-                                          s['wall_s_per_sim_s']))
+                                         c[COST], s[COST]))
     pairs = cost_at_equal_error(rows)
     if pairs:
         out += ['', 'Cost at equal axial error (the classic method\'s cost '
                 'interpolated between its n_p, linear in error and in log '
                 'cost):', '']
         for n_p, e, cs, cc in pairs:
-            out.append('- scaled n_p %d (error %.4f): %.1f wall s per '
+            out.append('- scaled n_p %d (error %.4f): %.1f CPU s per '
                        'simulated s; the classic method at that error: %.1f '
                        '(%.2fx)' % (n_p, e, cs, cc, cc/cs))
     if floor:
@@ -736,9 +741,8 @@ def reading(rows, floor):
             if c and s:
                 out.append('- within %.1fx the floor (%.4f): classic n_p %d '
                            '(%.1f), scaled n_p %d (%.1f): %.2fx' % (
-                               factor, limit, c['n_p'], c['wall_s_per_sim_s'],
-                               s['n_p'], s['wall_s_per_sim_s'],
-                               c['wall_s_per_sim_s']/s['wall_s_per_sim_s']))
+                               factor, limit, c['n_p'], c[COST],
+                               s['n_p'], s[COST], c[COST]/s[COST]))
             else:
                 out.append('- within %.1fx the floor (%.4f): classic %s, '
                            'scaled %s' % (factor, limit,
@@ -757,16 +761,16 @@ def plot_chart(plt, rows, path):
         sel = [r for r in scored if r['outcome'] == 'ok']
         bad = [r for r in scored if r['outcome'] != 'ok']
         if bad:
-            ax.plot([r['wall_s_per_sim_s'] for r in bad],
+            ax.plot([r[COST] for r in bad],
                     [r['error_axial'] for r in bad], 'x', ms=9,
                     color=colour_of(m), label=name_of(m) + ': over-packed')
-        x = [r['wall_s_per_sim_s'] for r in sel]
+        x = [r[COST] for r in sel]
         y = [r['error_axial'] for r in sel]
         e = [r.get('error_axial_spread') or 0 for r in sel]
         if sel:
             ax.errorbar(x, y, yerr=e, fmt='o-', color=colour_of(m), capsize=3,
                         label=name_of(m))
-        for xi, yi, r in zip(x + [r['wall_s_per_sim_s'] for r in bad],
+        for xi, yi, r in zip(x + [r[COST] for r in bad],
                              y + [r['error_axial'] for r in bad], sel + bad):
             ax.annotate('%d' % r['n_p'], (xi, yi), textcoords='offset points',
                         xytext=(4, 4), fontsize=8, color=colour_of(m))
@@ -774,12 +778,12 @@ def plot_chart(plt, rows, path):
         ax.axhline(floor, color='k', ls='--', lw=1,
                    label='floor: n_p 1 seeds against each other')
     ref = [r for r in rows if r['method'] == 'reference']
-    if ref and ref[0].get('wall_s_per_sim_s'):
-        ax.axvline(ref[0]['wall_s_per_sim_s'], color='k', ls=':', lw=1,
+    if ref and ref[0].get(COST):
+        ax.axvline(ref[0][COST], color='k', ls=':', lw=1,
                    label='cost of n_p 1')
     ax.set_xscale('log')
     ax.set_yscale('log')
-    ax.set_xlabel('wall seconds per simulated second (log)')
+    ax.set_xlabel('CPU seconds per simulated second (log)')
     ax.set_ylabel('axial eps_s error against n_p = 1 (rms, log)')
     ax.set_title('Reference bed: error against cost (labels: n_p)')
     ax.legend(fontsize=8)
