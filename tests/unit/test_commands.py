@@ -158,7 +158,8 @@ def test_no_path_hacks():
 
 
 @pytest.mark.parametrize('command', ['validation/lateralSeeding',
-                                     'validation/coalescenceStudy'])
+                                     'validation/coalescenceStudy',
+                                     'validation/runSweep'])
 @pytest.mark.parametrize('bad', ['-1', 'two', '1.5'])
 def test_a_seed_that_is_not_a_whole_number_is_refused(command, bad):
     p = subprocess.run([sys.executable, os.path.join(ROOT, command),

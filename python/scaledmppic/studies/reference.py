@@ -345,32 +345,36 @@ TIMESTEP = ['method', 'n_p', 'step', 'deltaT', 'seeds', 'metric', 'error',
             'error_90', 'source']
 
 
+def summaries(folders):
+    """(the folder's name, a row) for every row but n_p 1's of the long
+    summary.csv of each folder, in order."""
+    for folder in folders:
+        with open(os.path.join(folder, 'summary.csv')) as f:
+            for r in csv.DictReader(f):
+                if r['method'] != 'reference':
+                    yield os.path.basename(os.path.normpath(folder)), r
+
+
 def write_timestep(out, folders):
     """timestep.csv in out: the errors against n_p 1 of the methods' runs
     (n_p > 1) in the long summaries of out and of folders (the same study
     run at other steps, each against the same n_p 1 runs), side by side
     by method, n_p and step (a result copied into several folders once)."""
     rows, seen = [], set()
-    for folder in [out] + list(folders):
-        path = os.path.join(folder, 'summary.csv')
-        with open(path) as f:
-            for r in csv.DictReader(f):
-                if r['method'] == 'reference' or 'step' not in r:
-                    continue
-                # a folder may hold a copy of another's runs (the adaptive
-                # ones it is compared with): each result once, where first
-                # found
-                same = (r['method'], r['n_p'], r['step'], r['metric'],
-                        r['error'])
-                if same in seen:
-                    continue
-                seen.add(same)
-                rows.append(dict(method=r['method'], n_p=int(r['n_p']),
-                                 step=r['step'], deltaT=r['deltaT_mean'],
-                                 seeds=r['seeds'], metric=r['metric'],
-                                 error=r['error'], error_90=r['error_90'],
-                                 source=os.path.basename(
-                                     os.path.normpath(folder))))
+    for source, r in summaries([out] + list(folders)):
+        if 'step' not in r:
+            continue
+        # a folder may hold a copy of another's runs (the adaptive ones it
+        # is compared with): each result once, where first found
+        same = (r['method'], r['n_p'], r['step'], r['metric'], r['error'])
+        if same in seen:
+            continue
+        seen.add(same)
+        rows.append(dict(method=r['method'], n_p=int(r['n_p']),
+                         step=r['step'], deltaT=r['deltaT_mean'],
+                         seeds=r['seeds'], metric=r['metric'],
+                         error=r['error'], error_90=r['error_90'],
+                         source=source))
     rows.sort(key=lambda r: (r['n_p'], r['metric'], r['method'],
                              r['step'] != 'adaptive', r['deltaT']))
     write_table(os.path.join(out, 'timestep.csv'), TIMESTEP, rows)
@@ -388,22 +392,17 @@ def write_exponent(out, folders):
     folders (each against the same n_p 1 runs), at the adaptive step; a
     result copied into several folders once."""
     rows, seen = [], set()
-    for folder in [out] + list(folders):
-        with open(os.path.join(folder, 'summary.csv')) as f:
-            for r in csv.DictReader(f):
-                if (r['method'] == 'reference' or r['exponent'] == ''
-                        or r.get('step', 'adaptive') != 'adaptive'):
-                    continue
-                key = (r['exponent'], r['n_p'], r['metric'])
-                if key in seen:
-                    continue
-                seen.add(key)
-                rows.append(dict(exponent=float(r['exponent']),
-                                 n_p=int(r['n_p']), metric=r['metric'],
-                                 method=r['method'], seeds=r['seeds'],
-                                 error=r['error'], error_90=r['error_90'],
-                                 source=os.path.basename(
-                                     os.path.normpath(folder))))
+    for source, r in summaries([out] + list(folders)):
+        if r['exponent'] == '' or r.get('step', 'adaptive') != 'adaptive':
+            continue
+        key = (r['exponent'], r['n_p'], r['metric'])
+        if key in seen:
+            continue
+        seen.add(key)
+        rows.append(dict(exponent=float(r['exponent']), n_p=int(r['n_p']),
+                         metric=r['metric'], method=r['method'],
+                         seeds=r['seeds'], error=r['error'],
+                         error_90=r['error_90'], source=source))
     rows.sort(key=lambda r: (r['metric'], r['n_p'], r['exponent']))
     write_table(os.path.join(out, 'exponent.csv'), EXPONENT, rows)
     plot_exponent(out, rows)

@@ -158,8 +158,6 @@ def run(a):
         for m in ([model] if model else named):
             given_dt[m] = dt
     a.given_dt = given_dt
-    if not a.seeds or min(a.seeds) < 0:
-        raise UsageError('-seeds needs whole numbers >= 0')
 
     runs = []
     if a.bed in REFERENCE_BEDS:
