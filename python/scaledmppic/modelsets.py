@@ -177,6 +177,30 @@ def alpha_packed(case, value=0.65):
     open(path, 'w').write(text)
 
 
+def solid_stress(case, **values):
+    """Every particle stress's constants of p_s = pSolid eps_s^beta /
+    (alphaPacked - eps_s) set to values (pSolid, beta; the tutorials': 10,
+    2)."""
+    path = cloud_properties(case)
+    text = open(path).read()
+    for key, value in values.items():
+        if key not in ('pSolid', 'beta'):
+            raise ValueError('solid_stress sets pSolid or beta, not %s' % key)
+        text, n = re.subn(r'(?m)^(\s*%s\s+)[-+.0-9eE]+;' % key,
+                          r'\g<1>%g;' % value, text)
+        if n == 0:
+            sys.exit('no "%s" entry in %s: not the tutorial case this change '
+                     'edits' % (key, path))
+    open(path, 'w').write(text)
+
+
+def drag_exponent(case, value=2.65):
+    """The EMMS/bubbling drag's Wen-Yu voidage exponent at value
+    (OpenFOAM's WenYu: 2.65; the tutorials, as the paper: 2.7)."""
+    replace_once(cloud_properties(case), 'WenYuExponent   2.7;',
+                 'WenYuExponent   %g;' % value)
+
+
 def explicit_isotropy(case):
     """OpenFOAM's own MPPIC sub-models as its Goldschmidt tutorial uses
     them: the explicit packing model (its alphaPacked 0.65, times 1/k^m as

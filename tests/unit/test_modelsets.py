@@ -15,7 +15,7 @@ import pytest
 
 from scaledmppic import ROOT
 from scaledmppic import modelsets as ms
-from scaledmppic.studies import lateralseeding
+from scaledmppic.studies import coalescencestudy, lateralseeding
 
 TUTORIAL = os.path.join(ROOT, 'tutorials', 'referenceBed')
 BED1 = os.path.join(ROOT, 'tutorials', 'bubblingBed1')
@@ -127,6 +127,47 @@ def test_the_averaging_and_solids_fraction_changes(bed1):
     assert 'solidsFraction  cell;' in t and 'averagingMethod basic;' in t
     with pytest.raises(SystemExit):
         ms.cell_solids(bed1)                     # already changed
+
+
+def stress_constants(t):
+    return [(float(p), float(b)) for p, b in re.findall(
+        r'pSolid\s+([-.0-9eE]+);\s*beta\s+([-.0-9eE]+);', t)]
+
+
+def test_the_solid_stress_constants_change_in_every_stress(bed1):
+    before = text(bed1, 'constant', 'cloudProperties')
+    assert stress_constants(before) == [(10, 2)]*3
+    ms.solid_stress(bed1, pSolid=1)
+    assert stress_constants(text(bed1, 'constant', 'cloudProperties')) \
+        == [(1, 2)]*3
+    ms.solid_stress(bed1, beta=3)
+    after = text(bed1, 'constant', 'cloudProperties')
+    assert stress_constants(after) == [(1, 3)]*3
+    # nothing else moved: only the six numbers differ
+    assert re.sub(r'(pSolid|beta)\s+[.0-9]+;', '', before) \
+        == re.sub(r'(pSolid|beta)\s+[.0-9]+;', '', after)
+    with pytest.raises(ValueError) as e:
+        ms.solid_stress(bed1, alphaPacked=0.65)
+    assert 'alphaPacked' in str(e.value)
+
+
+def test_the_drag_exponent_changes_once_and_names_an_edited_case(bed1):
+    ms.drag_exponent(bed1)
+    t = text(bed1, 'constant', 'cloudProperties')
+    assert re.findall(r'WenYuExponent\s+([.0-9]+);', t) == ['2.65']
+    with pytest.raises(SystemExit) as e:
+        ms.drag_exponent(bed1)                   # already changed
+    assert 'WenYuExponent' in str(e.value) and 'cloudProperties' in str(e.value)
+
+
+def test_every_coalescence_candidate_changes_bed1(tmp_path):
+    for name, change in coalescencestudy.CANDIDATES.items():
+        c = tmp_path / name
+        shutil.copytree(BED1, c)
+        if change:
+            change(str(c))
+            assert text(str(c), 'constant/cloudProperties') \
+                != text(BED1, 'constant/cloudProperties'), name
 
 
 def test_every_lateral_seeding_candidate_edits_the_reference_bed(tmp_path):

@@ -148,6 +148,9 @@ def test_cost_at_equal_error_interpolates_the_classic_curve():
     pairs = ref.cost_at_equal_error(rows)
     # halfway in error between 64 and 16 s: sqrt(64 * 16) = 32 s in log cost
     assert pairs == [(27, 0.02, 10.0, pytest.approx(32.0))]
+    # the classic n_p at that error: halfway in log n_p, sqrt(8 * 27)
+    assert ref.cost_at_equal_error(rows, 'n_p') == [
+        (27, 0.02, 27, pytest.approx(216**0.5))]
     # within 2x a floor of 0.015 (0.03): classic n_p 27, scaled n_p 27
     (_, _, c, s), = [x for x in ref.equal_error_costs(rows, 0.015)
                      if x[0] == 2.0]

@@ -9,6 +9,8 @@
 import csv
 import os
 
+import pytest
+
 from scaledmppic.studies import reference
 
 COLS = ['method', 'exponent', 'n_p', 'k', 'seeds', 'step', 'deltaT_mean',
@@ -23,10 +25,11 @@ def summary(folder, rows, exponents=None):
     with open(os.path.join(folder, 'summary.csv'), 'w', newline='') as f:
         w = csv.writer(f)
         w.writerow(COLS)
-        for method, n_p, step, dt, error in rows:
+        for method, n_p, step, dt, error, *more in rows:
+            cost, outcome = (more + [10, 'ok'][len(more):])[:2]
             w.writerow([method, (exponents or {}).get(method, ''), n_p, '', 3,
-                        step, dt, 'axial_eps_s', error, 0.001, '', '', 10,
-                        'ok'])
+                        step, dt, 'axial_eps_s', error, 0.001, '', '', cost,
+                        outcome])
 
 
 def test_steps_side_by_side_and_copies_once(tmp_path):
@@ -45,6 +48,43 @@ def test_steps_side_by_side_and_copies_once(tmp_path):
                    ('similarity', 'fixed 0.000481', '0.024', 'scaled-half')]
     with open(os.path.join(out, 'timestep.csv')) as f:
         assert len(list(csv.DictReader(f))) == 3
+
+
+def test_equal_error_along_each_classic_step(tmp_path):
+    """The classic method at its adaptive step and at the scaled method's
+    step (fixed, within 5% of its mean), each interpolated at the scaled
+    errors: linear in error, log in n_p and in cost. By hand: the scaled
+    n_p 27 (0.02) lies halfway between the classic adaptive n_p 8 (0.01,
+    64 s) and 27 (0.03, 16 s): n_p sqrt(8*27), cost sqrt(64*16) = 32. The
+    scaled n_p 125 (0.036) lies halfway between the classic runs at the
+    scaled step, n_p 27 (0.024, 12 s) and 125 (0.048, 6 s): n_p
+    sqrt(27*125), cost sqrt(72). The classic half-step run plays no part,
+    and an error outside a curve's range gives no row."""
+    out, steps = str(tmp_path / 'reference'), str(tmp_path / 'steps')
+    summary(out, [('reference', 1, 'adaptive', 6.6e-4, 0.001, 300),
+                  ('none', 8, 'adaptive', 6.6e-4, 0.01, 64),
+                  ('none', 27, 'adaptive', 6.6e-4, 0.03, 16),
+                  ('similarity', 27, 'adaptive', 9.6e-4, 0.02, 10),
+                  ('similarity', 125, 'adaptive', 9.0e-4, 0.036, 5),
+                  ('none', 343, 'adaptive', 6.1e-4, 0.15, 9, 'over-packed'),
+                  ('similarity', 343, 'adaptive', 5.9e-4, 0.15, 11,
+                   'over-packed')])
+    summary(steps, [('reference', 1, 'adaptive', 6.6e-4, 0.001, 300),
+                    ('none', 27, 'fixed 0.00096', 9.6e-4, 0.024, 12),
+                    ('none', 27, 'fixed 0.000329', 3.29e-4, 0.0275, 36),
+                    ('none', 125, 'fixed 0.0009', 9.0e-4, 0.048, 6)])
+    reference.write_timestep(out, [steps])
+    with open(os.path.join(out, 'equal-error.csv')) as f:
+        got = list(csv.DictReader(f))
+    assert [(r['classic_step'], r['n_p']) for r in got] == [
+        ('adaptive', '27'), ("the scaled method's", '125')]
+    a, b = got
+    assert float(a['classic_n_p']) == pytest.approx(216**0.5, rel=1e-5)
+    assert float(a['classic_cpu_s_per_sim_s']) == pytest.approx(32, rel=1e-5)
+    assert float(a['n_p_ratio']) == pytest.approx(27/216**0.5, rel=1e-5)
+    assert float(a['cpu_ratio']) == pytest.approx(3.2, rel=1e-5)
+    assert float(b['classic_n_p']) == pytest.approx(3375**0.5, rel=1e-5)
+    assert float(b['cpu_ratio']) == pytest.approx(72**0.5/5, rel=1e-5)
 
 
 M = {'none': '0', 'similarity': '1', 'power-m0.5': '0.5', 'power-m2': '2'}

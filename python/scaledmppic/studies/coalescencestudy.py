@@ -32,6 +32,10 @@ CANDIDATES = {
     'basicAveraging': ms.basic_averaging,
     'alphaPacked': ms.alpha_packed,
     'wallFriction': ms.wall_friction,
+    'pSolid1': lambda case: ms.solid_stress(case, pSolid=1),
+    'pSolid100': lambda case: ms.solid_stress(case, pSolid=100),
+    'beta3': lambda case: ms.solid_stress(case, beta=3),
+    'WenYu2.65': ms.drag_exponent,
 }
 
 SUMMARY = ['case', 'candidate', 'grid', 'n_p', 'method', 'window_s',

@@ -38,6 +38,10 @@ COLOURS = {'none': 'tab:red', 'similarity': 'tab:blue', 'power': 'tab:green',
 # time-averaged eps_s beyond alphaPacked + this: over-packed (the packing
 # limit the scaled packing must hold at every k)
 PACKED_MARGIN = 0.02
+# the cost the equal-error comparisons and the speed-accuracy chart use:
+# CPU s per simulated s (the solver's processes, bash's times); wall time is
+# inflated unevenly when runs share the cores
+COST = 'cpu_s_per_sim_s'
 # the long form (summary.csv): one row per method, n_p and metric; each
 # metric's error key, and the key of its skill (or correlation) if any
 METRICS = dict(axial_eps_s='skill_axial', lateral_eps_s='skill_lateral_eps',
@@ -342,7 +346,7 @@ def step_of(runs):
 
 
 TIMESTEP = ['method', 'n_p', 'step', 'deltaT', 'seeds', 'metric', 'error',
-            'error_90', 'source']
+            'error_90', COST, 'outcome', 'source']
 
 
 def summaries(folders):
@@ -374,11 +378,65 @@ def write_timestep(out, folders):
                          step=r['step'], deltaT=r['deltaT_mean'],
                          seeds=r['seeds'], metric=r['metric'],
                          error=r['error'], error_90=r['error_90'],
+                         **{COST: r[COST]}, outcome=r['outcome'],
                          source=source))
     rows.sort(key=lambda r: (r['n_p'], r['metric'], r['method'],
                              r['step'] != 'adaptive', r['deltaT']))
     write_table(os.path.join(out, 'timestep.csv'), TIMESTEP, rows)
+    write_equal_error(out, rows)
     return rows
+
+
+EQUAL_ERROR = ['classic_step', 'n_p', 'error_axial', COST, 'classic_n_p',
+               'classic_' + COST, 'n_p_ratio', 'cpu_ratio']
+# a fixed step this close to the scaled method's mean adaptive step at the
+# same n_p is "the scaled method's step"
+SAME_STEP = 0.05
+
+
+def equal_error_rows(rows):
+    """From the step table's rows: for each scaled n_p at its adaptive
+    step, the classic method's n_p and CPU time per simulated second at the
+    same axial error (interpolated as cost_at_equal_error does; completed
+    runs only, as there), once along
+    the classic method's adaptive runs and once along its runs fixed at the
+    scaled method's mean step; the ratios classic/scaled in cost and
+    scaled/classic in n_p."""
+    axial = [dict(r, n_p=int(r['n_p']), error_axial=float(r['error']),
+                  **{COST: float(r[COST])}) for r in rows
+             if r['metric'] == 'axial_eps_s' and r.get(COST) not in (None, '')
+             and r['outcome'] == 'ok']
+    scaled = sorted((r for r in axial if r['method'] == 'similarity'
+                     and r['step'] == 'adaptive'), key=lambda r: r['n_p'])
+    step = {r['n_p']: float(r['deltaT']) for r in scaled}
+
+    def at_scaled_step(r):
+        return (r['step'].startswith('fixed') and r['n_p'] in step and
+                abs(float(r['deltaT'])/step[r['n_p']] - 1) <= SAME_STEP)
+    curves = (('adaptive', lambda r: r['step'] == 'adaptive'),
+              ("the scaled method's", at_scaled_step))
+    out = []
+    for name, chosen in curves:
+        classic = sorted((r for r in axial if r['method'] == 'none'
+                          and chosen(r)), key=lambda r: r['n_p'])
+        for r in scaled:
+            e = r['error_axial']
+            n_c = interpolated_cost(classic, e, 'n_p')
+            c_c = interpolated_cost(classic, e, COST)
+            if n_c and c_c:
+                out.append({'classic_step': name, 'n_p': r['n_p'],
+                            'error_axial': e, COST: r[COST],
+                            'classic_n_p': n_c, 'classic_' + COST: c_c,
+                            'n_p_ratio': r['n_p']/n_c,
+                            'cpu_ratio': c_c/r[COST]})
+    return out
+
+
+def write_equal_error(out, rows):
+    """equal-error.csv in out (equal_error_rows)."""
+    table = equal_error_rows(rows)
+    write_table(os.path.join(out, 'equal-error.csv'), EQUAL_ERROR, table)
+    return table
 
 
 EXPONENT = ['exponent', 'n_p', 'metric', 'method', 'seeds', 'error',
@@ -464,13 +522,6 @@ def outcome(runs):
 
 
 
-
-# the cost the equal-error comparisons and the speed-accuracy chart use:
-# CPU s per simulated s (the solver's processes, bash's times); wall time is
-# inflated unevenly when runs share the cores
-COST = 'cpu_s_per_sim_s'
-
-
 def equal_error_costs(rows, floor):
     """For errors of 1.5, 2 and 3 times the floor: the cheapest completed
     n_p of each method within it, and the cost ratio classic/scaled."""
@@ -488,12 +539,12 @@ def equal_error_costs(rows, floor):
     return out
 
 
-def interpolated_cost(runs, error):
-    """The CPU time per simulated second at which the runs (one method,
-    sorted by n_p) would reach the axial error, interpolated linearly in the
-    error and in log cost between the two runs whose errors bracket it;
-    None outside their range."""
-    pts = [(r['error_axial'], r[COST]) for r in runs]
+def interpolated_cost(runs, error, key=COST):
+    """The CPU time per simulated second (or another positive figure, key)
+    at which the runs (one method, sorted by n_p) would reach the axial
+    error, interpolated linearly in the error and in log cost between the
+    two runs whose errors bracket it; None outside their range."""
+    pts = [(r['error_axial'], r[key]) for r in runs]
     for (e0, c0), (e1, c1) in zip(pts, pts[1:]):
         if min(e0, e1) <= error <= max(e0, e1) and e0 != e1:
             w = (error - e0)/(e1 - e0)
@@ -501,9 +552,10 @@ def interpolated_cost(runs, error):
     return None
 
 
-def cost_at_equal_error(rows):
-    """For each scaled n_p: the classic method's interpolated cost at the
-    same axial error, and the ratio classic/scaled."""
+def cost_at_equal_error(rows, key=COST):
+    """For each scaled n_p: (n_p, its axial error, its cost, the classic
+    method's cost interpolated at the same error); with key='n_p', the
+    classic n_p interpolated (in log n_p) in place of the costs."""
     def curve(m):
         return sorted((r for r in rows if r['method'] == m
                        and r['outcome'] == 'ok'
@@ -512,9 +564,9 @@ def cost_at_equal_error(rows):
     classic = curve('none')
     out = []
     for r in curve('similarity'):
-        c = interpolated_cost(classic, r['error_axial'])
+        c = interpolated_cost(classic, r['error_axial'], key)
         if c:
-            out.append((r['n_p'], r['error_axial'], r[COST], c))
+            out.append((r['n_p'], r['error_axial'], r[key], c))
     return out
 
 
@@ -733,6 +785,15 @@ def reading(rows, floor):
             out.append('- scaled n_p %d (error %.4f): %.1f CPU s per '
                        'simulated s; the classic method at that error: %.1f '
                        '(%.2fx)' % (n_p, e, cs, cc, cc/cs))
+    pairs = cost_at_equal_error(rows, 'n_p')
+    if pairs:
+        out += ['', 'n_p at equal axial error (the classic method\'s n_p '
+                'interpolated between its runs, linear in error and in log '
+                'n_p; the ratio: how many more particles a scaled parcel '
+                'carries at that error):', '']
+        for n_p, e, _, nc in pairs:
+            out.append('- scaled n_p %d (error %.4f): the classic method at '
+                       'n_p %.1f (%.2fx)' % (n_p, e, nc, n_p/nc))
     if floor:
         out += ['', 'At equal axial error (the cheapest n_p of each method '
                 'within the error; ratio classic/scaled):', '']
