@@ -85,6 +85,9 @@ def test_equal_error_along_each_classic_step(tmp_path):
     assert float(a['cpu_ratio']) == pytest.approx(3.2, rel=1e-5)
     assert float(b['classic_n_p']) == pytest.approx(3375**0.5, rel=1e-5)
     assert float(b['cpu_ratio']) == pytest.approx(72**0.5/5, rel=1e-5)
+    # a folder alone (no -timestepOf): its adaptive curve only
+    alone = reference.write_equal_error(out, reference.step_rows(out))
+    assert [(r['classic_step'], r['n_p']) for r in alone] == [('adaptive', 27)]
 
 
 M = {'none': '0', 'similarity': '1', 'power-m0.5': '0.5', 'power-m2': '2'}

@@ -359,11 +359,12 @@ def summaries(folders):
                     yield os.path.basename(os.path.normpath(folder)), r
 
 
-def write_timestep(out, folders):
-    """timestep.csv in out: the errors against n_p 1 of the methods' runs
-    (n_p > 1) in the long summaries of out and of folders (the same study
-    run at other steps, each against the same n_p 1 runs), side by side
-    by method, n_p and step (a result copied into several folders once)."""
+def step_rows(out, folders=()):
+    """The rows of timestep.csv: the errors against n_p 1 of the methods'
+    runs (n_p > 1) in the long summaries of out and of folders (the same
+    study run at other steps, each against the same n_p 1 runs), side by
+    side by method, n_p and step (a result copied into several folders
+    once)."""
     rows, seen = [], set()
     for source, r in summaries([out] + list(folders)):
         if 'step' not in r:
@@ -382,6 +383,12 @@ def write_timestep(out, folders):
                          source=source))
     rows.sort(key=lambda r: (r['n_p'], r['metric'], r['method'],
                              r['step'] != 'adaptive', r['deltaT']))
+    return rows
+
+
+def write_timestep(out, folders):
+    """timestep.csv (step_rows) and equal-error.csv in out."""
+    rows = step_rows(out, folders)
     write_table(os.path.join(out, 'timestep.csv'), TIMESTEP, rows)
     write_equal_error(out, rows)
     return rows

@@ -248,6 +248,8 @@ def run(a):
             if a.timestepOf:
                 reference.write_timestep(a.out, [os.path.abspath(d)
                                                  for d in a.timestepOf])
+            else:       # the equal-error table of this folder's own runs
+                reference.write_equal_error(a.out, reference.step_rows(a.out))
         except ValueError as e:     # no n_p = 1 run yet
             print('validation: no report yet: %s' % e)
             results = []
