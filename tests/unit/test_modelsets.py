@@ -160,26 +160,27 @@ def test_the_drag_exponent_changes_once_and_names_an_edited_case(bed1):
     assert 'WenYuExponent' in str(e.value) and 'cloudProperties' in str(e.value)
 
 
-def test_every_coalescence_candidate_changes_bed1(tmp_path):
-    for name, change in coalescencestudy.CANDIDATES.items():
-        c = tmp_path / name
-        shutil.copytree(BED1, c)
-        if change:
-            change(str(c))
-            assert text(str(c), 'constant/cloudProperties') \
-                != text(BED1, 'constant/cloudProperties'), name
+EDITED = ('constant/cloudProperties', '0.orig/U.air', 'system/caseSettings')
 
 
-def test_every_lateral_seeding_candidate_edits_the_reference_bed(tmp_path):
-    for name, change in lateralseeding.CANDIDATES.items():
+def unchanged(candidates, tutorial, tmp_path):
+    """The candidates whose change leaves a copy of tutorial as it was."""
+    out = []
+    for name, change in candidates.items():
         c = tmp_path / name
-        shutil.copytree(TUTORIAL, c)
+        shutil.copytree(tutorial, c)
         if change:
             change(str(c))
-            changed = [f for f in ('constant/cloudProperties', '0.orig/U.air',
-                                   'system/caseSettings')
-                       if text(str(c), f) != text(TUTORIAL, f)]
-            assert changed, name
+            if all(text(str(c), f) == text(tutorial, f) for f in EDITED):
+                out.append(name)
+    return out
+
+
+def test_every_candidate_edits_its_tutorial(tmp_path):
+    assert unchanged(lateralseeding.CANDIDATES, TUTORIAL,
+                     tmp_path / 'lateral') == []
+    assert unchanged(coalescencestudy.CANDIDATES, BED1,
+                     tmp_path / 'coalescence') == []
 
 
 def test_the_seed_changes_the_packed_bed_only(case):
