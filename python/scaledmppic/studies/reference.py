@@ -405,10 +405,9 @@ def equal_error_rows(rows):
     """From the step table's rows: for each scaled n_p at its adaptive
     step, the classic method's n_p and CPU time per simulated second at the
     same axial error (interpolated as cost_at_equal_error does; completed
-    runs only, as there), once along
-    the classic method's adaptive runs and once along its runs fixed at the
-    scaled method's mean step; the ratios classic/scaled in cost and
-    scaled/classic in n_p."""
+    runs only, as there), once along the classic method's adaptive runs and
+    once along its runs fixed at the scaled method's mean step; the ratios
+    classic/scaled in cost and scaled/classic in n_p."""
     axial = [dict(r, n_p=int(r['n_p']), error_axial=float(r['error']),
                   **{COST: float(r[COST])}) for r in rows
              if r['metric'] == 'axial_eps_s' and r.get(COST) not in (None, '')
@@ -526,7 +525,6 @@ def outcome(runs):
                                          '' if r.get('seed') is None
                                          else ' (seed %s)' % r['seed'],
                                          simulated(r)) for r in bad)
-
 
 
 def equal_error_costs(rows, floor):
