@@ -423,18 +423,15 @@ def equal_error_rows(rows):
               ("the scaled method's", at_scaled_step))
     out = []
     for name, chosen in curves:
-        classic = sorted((r for r in axial if r['method'] == 'none'
-                          and chosen(r)), key=lambda r: r['n_p'])
-        for r in scaled:
-            e = r['error_axial']
-            n_c = interpolated_cost(classic, e, 'n_p')
-            c_c = interpolated_cost(classic, e, COST)
-            if n_c and c_c:
-                out.append({'classic_step': name, 'n_p': r['n_p'],
-                            'error_axial': e, COST: r[COST],
-                            'classic_n_p': n_c, 'classic_' + COST: c_c,
-                            'n_p_ratio': r['n_p']/n_c,
-                            'cpu_ratio': c_c/r[COST]})
+        runs = scaled + [r for r in axial if r['method'] == 'none'
+                         and chosen(r)]
+        # the same brackets in both: a scaled n_p has both or neither
+        for (n_p, e, cost, c_c), (_, _, _, n_c) in zip(
+                cost_at_equal_error(runs), cost_at_equal_error(runs, 'n_p')):
+            out.append({'classic_step': name, 'n_p': n_p, 'error_axial': e,
+                        COST: cost, 'classic_n_p': n_c,
+                        'classic_' + COST: c_c, 'n_p_ratio': n_p/n_c,
+                        'cpu_ratio': c_c/cost})
     return out
 
 
