@@ -165,33 +165,34 @@ def basic_averaging(case):
                  '    averagingMethod basic;')
 
 
+def set_every(path, key, value, old=None):
+    """Every entry "key old;" of path (old None: any number) at value; exit
+    naming the entry and the file when there is none (the case is not the
+    tutorial the change edits)."""
+    number = r'[-+.0-9eE]+' if old is None else re.escape(old)
+    text, n = re.subn(r'(?m)^(\s*%s\s+)%s;' % (key, number),
+                      r'\g<1>%g;' % value, open(path).read())
+    if n == 0:
+        sys.exit('no "%s" entry in %s: not the tutorial case this change '
+                 'edits' % (key if old is None else '%s %s;' % (key, old),
+                            path))
+    open(path, 'w').write(text)
+
+
 def alpha_packed(case, value=0.65):
     """Every particle stress's alphaPacked at value (Goldschmidt's 0.65;
     the tutorials: 0.6)."""
-    path = cloud_properties(case)
-    text, n = re.subn(r'(?m)^(\s*alphaPacked\s+)0\.6;', r'\g<1>%g;' % value,
-                      open(path).read())
-    if n == 0:
-        sys.exit('no "alphaPacked 0.6;" in %s: not the tutorial case this '
-                 'change edits' % path)
-    open(path, 'w').write(text)
+    set_every(cloud_properties(case), 'alphaPacked', value, old='0.6')
 
 
 def solid_stress(case, **values):
     """Every particle stress's constants of p_s = pSolid eps_s^beta /
     (alphaPacked - eps_s) set to values (pSolid, beta; the tutorials': 10,
     2)."""
-    path = cloud_properties(case)
-    text = open(path).read()
     for key, value in values.items():
         if key not in ('pSolid', 'beta'):
             raise ValueError('solid_stress sets pSolid or beta, not %s' % key)
-        text, n = re.subn(r'(?m)^(\s*%s\s+)[-+.0-9eE]+;' % key,
-                          r'\g<1>%g;' % value, text)
-        if n == 0:
-            sys.exit('no "%s" entry in %s: not the tutorial case this change '
-                     'edits' % (key, path))
-    open(path, 'w').write(text)
+        set_every(cloud_properties(case), key, value)
 
 
 def drag_exponent(case, value=2.65):
