@@ -116,3 +116,30 @@ def test_seeds_name_their_runs_and_rows(tmp_path):
     rows = list(csv.DictReader(open(os.path.join(a.out, 'summary.csv'))))
     assert [(r['candidate'], r['seed']) for r in rows] == [
         ('tutorial', '1'), ('tutorial', '2')]
+
+
+def test_another_window_is_a_run_of_its_own(tmp_path):
+    """The paper's 25 s with averages from 10 s is named by its window, so
+    that the study's 10 s result of the same candidate is never taken for
+    it; the study's own window keeps the old name."""
+    a = options(tmp_path, time=25.0, statsFrom=10.0)
+    assert cs.Case(a, 'tutorial', 1).name == \
+        'bed1-quick-similarity-np1000-tutorial-stats10-25s'
+    assert cs.Case(a, 'tutorial', 2).name == \
+        'bed1-quick-similarity-np1000-tutorial-seed2-stats10-25s'
+    kept(a.out, 'tutorial', 1000, [None, 0.02, 0.021, 0.022, 0.03])
+    assert cs.Case(a, 'tutorial', 1).result() is None
+
+
+def test_a_kept_result_of_another_window_is_refused(tmp_path):
+    """-window 1 asks snapshots over 9-10 s; the kept result's are over
+    8-10 s: the call stops and names the file, the kept and the asked."""
+    a = options(tmp_path, window=1.0)
+    kept(a.out, 'tutorial', 1000, [None, 0.02, 0.021, 0.022, 0.03])
+    with pytest.raises(SystemExit) as e:
+        cs.run(a)
+    said = str(e.value)
+    assert 'result.json' in said and '8-10' in said and '9-10' in said
+    # the same call over the kept result's window reads it
+    assert cs.Case(options(tmp_path), 'tutorial', 1).result()['window_s'] \
+        == '8-10'

@@ -21,6 +21,9 @@ from . import sweep
 
 HERE = os.path.join(ROOT, 'validation')
 HEIGHTS = (0.3, 0.5)        # m: the paper's core-annulus heights (Figs. 4-5)
+# the study's window (s): the run's end and the start of its averages; a run
+# made over another (e.g. the paper's 25 s from 10) is named by it
+TIME, STATS_FROM = 10.0, 3.0
 
 # candidate -> the change of the tutorial (None: as shipped)
 CANDIDATES = {
@@ -60,19 +63,33 @@ class Case:
 
     def __init__(self, a, candidate, seed=1):
         self.a, self.candidate, self.seed = a, candidate, seed
-        # the run by bed, grid variant, method, n_p, candidate and the
-        # packed bed's seed (unnamed for 1, the tutorials' own)
-        self.name = '%s-%s-%s-np%d-%s%s' % (
+        # the run by bed, grid variant, method, n_p, candidate, the packed
+        # bed's seed (unnamed for 1, the tutorials' own) and its window
+        # (unnamed for the study's own)
+        own = abs(a.time - TIME) < 1e-9 and abs(a.statsFrom - STATS_FROM) < 1e-9
+        self.name = '%s-%s-%s-np%d-%s%s%s' % (
             sweep.bed_tag(a.bed), a.variant, a.model, a.np, candidate,
-            '' if seed == 1 else '-seed%d' % seed)
+            '' if seed == 1 else '-seed%d' % seed,
+            '' if own else '-stats%g-%gs' % (a.statsFrom, a.time))
         self.case = os.path.join(a.runs, self.name)
         self.kept = os.path.join(a.out, 'runs', self.name, 'result.json')
         self.fine_from = a.time - a.window
 
     def result(self):
-        if os.path.exists(self.kept):
-            return json.load(open(self.kept))
-        return None
+        """The kept result, or None. One made over another window (a
+        -window or -fine of another call) is refused, never reused."""
+        if not os.path.exists(self.kept):
+            return None
+        res = json.load(open(self.kept))
+        a = self.a
+        for key, want in (('window_s', '%g-%g' % (self.fine_from, a.time)),
+                          ('stats_s', '%g-%g' % (a.statsFrom, a.time))):
+            if res.get(key) not in (None, want):
+                raise SystemExit(
+                    'coalescenceStudy: %s has %s %s and this call asks %s: '
+                    'give another -out, or remove that result'
+                    % (self.kept, key, res[key], want))
+        return res
 
     def change(self, case):
         """The candidate's change, the seed, and the averages (fieldAverage)
