@@ -3,10 +3,13 @@
 # table (timestep.csv, -timestepOf), each method's errors at every step side
 # by side, and the exponent table (exponent.csv, -exponentOf), each error
 # by the exponent m; a result copied into several folders listed once, the
-# n_p 1 rows left out (and the fixed-step runs from the exponent table).
+# n_p 1 rows left out of the methods' (and the fixed-step runs from the
+# exponent table); the n_p 1 answer at a fixed step against its adaptive
+# seeds, beside their own spread.
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
 import csv
+import json
 import os
 
 import pytest
@@ -47,7 +50,11 @@ def test_steps_side_by_side_and_copies_once(tmp_path):
                    ('similarity', 'adaptive', '0.02', 'reference'),
                    ('similarity', 'fixed 0.000481', '0.024', 'scaled-half')]
     with open(os.path.join(out, 'timestep.csv')) as f:
-        assert len(list(csv.DictReader(f))) == 3
+        table = list(csv.DictReader(f))
+    # the n_p 1 seeds' own spread first, then the three
+    assert [(r['method'], r['step']) for r in table] == [
+        ('reference', 'adaptive'), ('none', 'adaptive'),
+        ('similarity', 'adaptive'), ('similarity', 'fixed 0.000481')]
 
 
 def test_equal_error_along_each_classic_step(tmp_path):
@@ -115,3 +122,51 @@ def test_errors_by_exponent_in_order_and_copies_once(tmp_path):
     with open(os.path.join(study, 'exponent.csv')) as f:
         assert len(list(csv.DictReader(f))) == 5
     assert os.path.exists(os.path.join(study, 'exponent.png'))
+
+
+def kept(folder, name, axial, height, delta_t=None, cpu=300.0):
+    """A kept n_p 1 result: the bed (z < 0.1 m) at eps_s axial."""
+    z = [0.005 + 0.01*i for i in range(20)]
+    prof = [axial if zi < 0.1 else 0.0 for zi in z]
+    lat = [dict(height=0.05, eps=[axial, axial], vp=[0.1, -0.1])]
+    d = os.path.join(folder, 'runs', 'reference-quick-21x50', name)
+    os.makedirs(d)
+    with open(os.path.join(d, 'result.json'), 'w') as f:
+        json.dump(dict(model='none', n_p=1, outcome='ok', delta_t=delta_t,
+                       z=z, axial=prof, axial_blocks=[prof]*5, lateral=lat,
+                       bed_height=height, pressure_frequency=5.5,
+                       pressure_rms=87.0, end_time=12.0, steps=12000,
+                       cpu_s=cpu*12), f)
+
+
+def test_the_reference_at_half_its_step_against_its_seeds(tmp_path):
+    """The n_p 1 run at a fixed step against the mean of the adaptive
+    n_p 1 seeds, beside the seeds' own spread. By hand: the seeds' bed at
+    eps_s 0.50 and 0.52 (mean 0.51, height 0.100 and 0.102: mean 0.101),
+    the half-step run at 0.54 and 0.105: axial error |0.54 - 0.51| = 0.03
+    (rms over the bed rows), bed height 0.004 m, one seed: no interval."""
+    out, half = str(tmp_path / 'reference'), str(tmp_path / 'reference-dt')
+    summary(out, [('reference', 1, 'adaptive', 6.6e-4, 0.001, 377)])
+    kept(out, 'none-np1-seed1', 0.50, 0.100)
+    kept(out, 'none-np1-seed2', 0.52, 0.102)
+    summary(half, [])           # one n_p 1 seed: no error of its own
+    kept(half, 'none-np1-dt0.000329-seed1', 0.54, 0.105, 3.29e-4, 700.0)
+    # an adaptive copy in the other folder is not a run at another step
+    kept(half, 'none-np1-seed1', 0.50, 0.100)
+    reference.write_timestep(out, [half])
+    with open(os.path.join(out, 'timestep.csv')) as f:
+        table = list(csv.DictReader(f))
+    got = {(r['metric'], r['step']): r for r in table}
+    own = got[('axial_eps_s', 'adaptive')]
+    assert (own['error'], own['source']) == ('0.001', 'reference')
+    at = got[('axial_eps_s', 'fixed 0.000329')]
+    assert float(at['error']) == pytest.approx(0.03, rel=1e-6)
+    assert at['error_90'] == '' and at['seeds'] == '1'
+    assert float(at['deltaT']) == pytest.approx(1e-3)      # 12 s, 12000 steps
+    assert float(at['cpu_s_per_sim_s']) == pytest.approx(700.0)
+    assert at['source'] == 'reference-dt'
+    h = got[('bed_height', 'fixed 0.000329')]
+    assert float(h['error']) == pytest.approx(0.004, rel=1e-6)
+    assert float(got[('lateral_eps_s', 'fixed 0.000329')]['error']) == \
+        pytest.approx(0.03, rel=1e-6)
+    assert ('axial_eps_s', 'fixed 0.0001') not in got

@@ -22,6 +22,7 @@
 # -----------------------------------------------------------------------------
 import csv
 import datetime
+import json
 import math
 import os
 
@@ -386,10 +387,75 @@ def step_rows(out, folders=()):
     return rows
 
 
+def kept_results(folder):
+    """The kept result.json of every run in folder/runs/<grid>/<run>."""
+    top, found = os.path.join(folder, 'runs'), []
+    for grid in sorted(os.listdir(top)) if os.path.isdir(top) else []:
+        for name in sorted(os.listdir(os.path.join(top, grid))):
+            path = os.path.join(top, grid, name, 'result.json')
+            if os.path.exists(path):
+                with open(path) as f:
+                    found.append(json.load(f))
+    return found
+
+
+def reference_step_rows(out, folders):
+    """timestep.csv's n_p 1 rows: is the reference converged in its step?
+    The adaptive n_p 1 seeds' own spread (each seed against the mean of the
+    others, as out's summary has it), and the n_p 1 runs of folders at a
+    fixed step, per step, against the mean of out's adaptive n_p 1 runs
+    (one seed: no interval). The reference is converged in its step when
+    those errors lie within the seeds' own."""
+    def reference_runs(folder):
+        return [r for r in kept_results(folder) if r['n_p'] == 1
+                and r['outcome'] == 'ok' and 'axial_blocks' in r]
+    adaptive = [r for r in reference_runs(out) if r.get('delta_t') is None]
+    rows = []
+    with open(os.path.join(out, 'summary.csv')) as f:
+        for r in csv.DictReader(f):
+            if r['method'] == 'reference' and r.get('step') == 'adaptive':
+                rows.append(dict(method='reference', n_p=1, step='adaptive',
+                                 deltaT=r['deltaT_mean'], seeds=r['seeds'],
+                                 metric=r['metric'], error=r['error'],
+                                 error_90=r['error_90'], **{COST: r[COST]},
+                                 outcome=r['outcome'],
+                                 source=os.path.basename(
+                                     os.path.normpath(out))))
+    if not adaptive:
+        return rows
+    ref = Reference(adaptive)
+    for folder in folders:
+        by_step = {}
+        for r in reference_runs(folder):
+            if r.get('delta_t') is not None:
+                by_step.setdefault(r['delta_t'], []).append(r)
+        for dt, runs in sorted(by_step.items()):
+            errs = [errors(r, ref) for r in runs]
+            for metric in METRICS:
+                values = [e[ERROR_KEY[metric]] for e in errs
+                          if e.get(ERROR_KEY[metric]) is not None]
+                if not values:
+                    continue
+                m, _, i90 = spread(values)
+                rows.append(dict(
+                    method='reference', n_p=1, step='fixed %g' % dt,
+                    deltaT=float(np.mean([mean_step(r) for r in runs])),
+                    seeds=len(runs), metric=metric, error=m, error_90=i90,
+                    **{COST: float(np.mean([r['cpu_s']/simulated(r)
+                                            for r in runs]))},
+                    outcome='ok',
+                    source=os.path.basename(os.path.normpath(folder))))
+    return rows
+
+
 def write_timestep(out, folders):
-    """timestep.csv (step_rows) and equal-error.csv in out."""
+    """timestep.csv (the n_p 1 rows of reference_step_rows, then
+    step_rows) and equal-error.csv in out."""
     rows = step_rows(out, folders)
-    write_table(os.path.join(out, 'timestep.csv'), TIMESTEP, rows)
+    write_table(os.path.join(out, 'timestep.csv'), TIMESTEP,
+                sorted(reference_step_rows(out, folders),
+                       key=lambda r: (r['metric'], r['step'] != 'adaptive'))
+                + rows)
     write_equal_error(out, rows)
     return rows
 
