@@ -143,3 +143,22 @@ def test_a_kept_result_of_another_window_is_refused(tmp_path):
     # the same call over the kept result's window reads it
     assert cs.Case(options(tmp_path), 'tutorial', 1).result()['window_s'] \
         == '8-10'
+
+
+def test_height_tags_and_the_heights_of_each_bed():
+    """The columns' tags: 0.3 m is '03', bed 2's 0.75 m '075' (not '08',
+    which round(10 h) would give); bed 2 keeps bed 1's two heights."""
+    assert [cs.height_tag(h) for h in (0.3, 0.5, 0.75)] == ['03', '05', '075']
+    assert cs.HEIGHTS['2'][:2] == cs.HEIGHTS['1']
+    assert {'core_vp_075', 'wall_vp_075_err'} <= set(cs.SUMMARY)
+
+
+def test_the_default_n_p_is_the_tutorial_s_own(tmp_path):
+    """Without -np a run has the tutorial's nParticle: 1000 on bed 1 (so
+    that the kept results keep their names) and 4000 on bed 2."""
+    assert (cs.tutorial_n_p('1'), cs.tutorial_n_p('2')) == (1000, 4000)
+    a = options(tmp_path, bed='2', np=None)
+    with pytest.raises(SystemExit):             # nothing kept yet
+        cs.run(a)
+    assert a.np == 4000
+    assert cs.Case(a, 'tutorial', 1).name == 'bed2-quick-similarity-np4000-tutorial'

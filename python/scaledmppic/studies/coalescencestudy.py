@@ -15,12 +15,14 @@ from .. import foamcase as fc
 from .. import modelsets as ms
 from .. import runmeasures as rm
 from ..commands import UsageError
-from ..foamio import (case_setting, cumulative_over_parts, read_verdict,
-                      time_dirs)
+from ..foamio import (case_setting, cumulative_over_parts, dict_number,
+                      read_verdict, time_dirs)
 from . import sweep
 
 HERE = os.path.join(ROOT, 'validation')
-HEIGHTS = (0.3, 0.5)        # m: the paper's core-annulus heights (Figs. 4-5)
+# m: the core-annulus heights by bed: the paper's 0.3 and 0.5 m of bed 1
+# (Figs. 4-5), and on bed 2 also its profile height 0.75 m
+HEIGHTS = {'1': (0.3, 0.5), '2': (0.3, 0.5, 0.75)}
 # the study's window (s): the run's end and the start of its averages; a run
 # made over another (e.g. the paper's 25 s from 10) is named by it
 TIME, STATS_FROM = 10.0, 3.0
@@ -49,7 +51,19 @@ SUMMARY = ['case', 'candidate', 'grid', 'n_p', 'method', 'window_s',
            # beyond the columns asked: what the verdicts rest on
            'bubbling', 'bubbles_by_band', 'growth_ratio', 'growth_confidence',
            'grows', 'darton_by_band', 'core_annulus_03', 'core_annulus_05',
-           'bed_height_error', 'p_rms_error', 'stats_s', 'seed']
+           'bed_height_error', 'p_rms_error', 'stats_s', 'seed',
+           # bed 2's profile height
+           'core_vp_075', 'core_vp_075_err', 'wall_vp_075', 'wall_vp_075_err',
+           'core_annulus_075']
+
+
+def height_tag(h):
+    """A height's tag in the column names: '03' for 0.3 m, '075' for
+    0.75 m."""
+    tenths = round(10*h)
+    if abs(10*h - tenths) < 1e-9:
+        return '%02d' % tenths
+    return '%03d' % round(100*h)
 
 
 class RunFailed(Exception):
@@ -141,7 +155,8 @@ class Case:
                         repr(a.time), '-json', js], stdout=subprocess.DEVNULL)
         b = json.load(open(js))
         try:
-            m = rm.measure(self.case, a.statsFrom, a.time, list(HEIGHTS))
+            m = rm.measure(self.case, a.statsFrom, a.time,
+                           list(HEIGHTS[a.bed]))
         except ValueError as e:
             raise SystemExit('coalescenceStudy: %s: %s (a longer -time or '
                              'an earlier -statsFrom)' % (self.candidate, e))
@@ -167,7 +182,7 @@ class Case:
                    p_rms_error=m['pressure_rms_error']*rho,
                    bubbling_check=b)
         for lat in m['lateral']:
-            tag = '%02d' % round(10*lat['height'])
+            tag = height_tag(lat['height'])
             ca = rm.core_annulus(lat['vp'], lat['vp_error'])
             out.update({'core_vp_' + tag: ca['core_vp'],
                         'core_vp_%s_err' % tag: ca['core_vp_error'],
@@ -236,8 +251,16 @@ def check(a):
         raise UsageError('-np must be a positive whole number')
 
 
+def tutorial_n_p(bed):
+    """The bed's tutorial's own n_p (its initial bed's nParticle)."""
+    return int(dict_number(os.path.join(sweep.tutorial_dir(bed), 'constant',
+                                        'cloudProperties'), 'nParticle'))
+
+
 def run(a):
     """validation/coalescenceStudy: what the command does with its options a."""
+    if a.np is None:
+        a.np = tutorial_n_p(a.bed)
     check(a)
     os.makedirs(a.out, exist_ok=True)
     for c, seed in [(c, s) for c in a.candidates for s in a.seeds]:
@@ -284,7 +307,7 @@ def plot(out, results):
         print('coalescenceStudy: no matplotlib; no chart')
         return
     fig, ax = plt.subplots(figsize=(6, 4))
-    shown = False
+    shown = set()           # a correlation line per bed (grid)
     for r in results:
         b = r.get('bubbling_check', {}).get('coalescence') or {}
         h, d = b.get('band_mid_heights_m'), r.get('bubble_d')
@@ -294,10 +317,10 @@ def plot(out, results):
         if pts:
             ax.plot(*zip(*pts), 'o-', label='%s n_p %d (%s)' % (
                 r['candidate'], r['n_p'], r['grid']))
-        if not shown and r.get('darton'):
+        if r.get('darton') and r['grid'] not in shown:
             ax.plot(h, [100*y for y in r['darton']], 'k--',
-                    label='Darton et al. (1977)')
-            shown = True
+                    label='Darton et al. (1977), %s' % r['grid'])
+            shown.add(r['grid'])
     ax.set_xlabel('height of the fifth of the bed (m)')
     ax.set_ylabel('median bubble diameter (cm)')
     ax.legend(fontsize=7)
