@@ -6,7 +6,10 @@
 # 1 quick run is accepted in tests/test_tutorials.py.)
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
+import math
+
 import numpy as np
+import pytest
 
 from scaledmppic import bubbles
 
@@ -119,3 +122,17 @@ def test_red_noise_has_no_1_to_5_hz_peak():
     share, p95, p = bubbles.red_noise_test(x + 3*np.sin(2*np.pi*2*t), dt,
                                            draws=200)
     assert share > p95 and p < 0.05
+
+
+def test_snapshots_of_a_fixed_step_count_as_equally_spaced():
+    """Every 0.05 s at a fixed step of 3.29e-4 s lands up to a step late
+    (OpenFOAM writes at the first step past each interval): equally spaced,
+    at their mean spacing; a missing snapshot is not."""
+    from scaledmppic.studies.bubblingcheck import snapshot_spacing
+    step = 3.29e-4
+    late = [math.ceil(round(k*0.05/step, 9))*step for k in range(40, 61)]
+    assert snapshot_spacing(late) == pytest.approx(0.05, rel=0.01)
+    assert snapshot_spacing([2.0, 2.05, 2.1]) == pytest.approx(0.05)
+    with pytest.raises(ValueError) as e:
+        snapshot_spacing([2.0, 2.05, 2.15, 2.2])
+    assert 'not equally spaced' in str(e.value)

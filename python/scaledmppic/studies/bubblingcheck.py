@@ -19,6 +19,10 @@ from ..foamio import (read_internal, grid_indices, case_setting,
 # the voidage at minimum fluidization of U_mf for the correlation (the
 # tutorials' assumption, doc/physics.md section 5)
 EPS_MF = 0.45
+# how unevenly the snapshots may be spaced, as a share of their mean
+# spacing: a fixed step that does not divide the write interval writes up
+# to a step late (3.29e-4 s of 0.05 s: 0.7%); a missing snapshot is 100%
+SPACING_TOLERANCE = 0.02
 
 def grid(case):
     C = read_internal(os.path.join(case, '0', 'C'))
@@ -50,12 +54,20 @@ def snapshots(case, t0, t1):
     if len(times) < 3:
         raise ValueError('%d eps_s snapshots in [%g, %g] s in %s; at least 3 '
                          'are needed' % (len(times), t0, t1, case))
-    dts = np.diff([t for t, _ in times])
-    if dts.max() - dts.min() > 1e-6*dts.max():
-        raise ValueError('the snapshots are not equally spaced in [%g, %g] s'
-                         % (t0, times[-1][0]))
+    dt = snapshot_spacing([t for t, _ in times])
     snaps = [eps_field(case, t, (len(ys), len(xs)), ix, iy) for _, t in times]
-    return snaps, float(dts.mean()), float(ys[1] - ys[0]), times[-1][0]
+    return snaps, dt, float(ys[1] - ys[0]), times[-1][0]
+
+
+def snapshot_spacing(times):
+    """The mean spacing of the snapshot times; ValueError when they are not
+    equally spaced within SPACING_TOLERANCE of it."""
+    dts = np.diff(times)
+    if dts.max() - dts.min() > SPACING_TOLERANCE*dts.mean():
+        raise ValueError('the snapshots are not equally spaced in [%g, %g] s '
+                         '(%g to %g s apart)' % (times[0], times[-1],
+                                                 dts.min(), dts.max()))
+    return float(dts.mean())
 
 
 def tracked(case, t0, t1):
