@@ -112,6 +112,67 @@ def test_metis_decomposition_is_real(tmp_path):
     assert rc != 0 and 'dummy' in out
 
 
+@pytest.mark.quick
+def test_load_height_spreads_the_parcel_weights(tmp_path):
+    """packedBed's cell weights for decomposePar: by default 1 + parcelCost
+    per parcel in its cell (the packed bed, 0.2 m of a 0.4 m mesh); with
+    loadHeight the same work spread evenly over the cells whose centres
+    lie below it (the expanded bed), 1 above; a loadHeight below the
+    static bed is refused, naming the keyword and the allowed range."""
+    case = fc.make_bed(str(tmp_path/'bed'))         # 14 x 40 cells of 1 cm
+    n = len(fc.read_positions(os.path.join(
+        case, 'constant', 'kinematicCloudPositions')))
+    cost = 0.5
+    fc.foam_set(case, 'system/packedBedDict', 'parcelCost', cost)
+    fc.run(['packedBed'], cwd=case, log='log.packedBed.cells')
+    packed = fc.read_internal(os.path.join(case, '0', 'parcelLoad'))
+    assert len(packed) == 14*40
+    assert abs(sum(packed) - (len(packed) + cost*n)) < 1e-9*n
+    # only the 20 rows of the packed bed carry parcels
+    assert sum(1 for w in packed if w > 1) <= 14*20
+    fc.foam_set(case, 'system/packedBedDict', 'loadHeight', 0.3)
+    fc.run(['packedBed'], cwd=case, log='log.packedBed.spread')
+    spread = fc.read_internal(os.path.join(case, '0', 'parcelLoad'))
+    # rows 0-29 (centres 0.005-0.295 m) share the work; rows 30-39 hold none
+    loaded = [w for w in spread if w > 1]
+    assert len(loaded) == 14*30
+    assert all(abs(w - (1 + cost*n/(14*30))) < 1e-9 for w in loaded)
+    assert sum(1 for w in spread if w == 1) == 14*10
+    fc.foam_set(case, 'system/packedBedDict', 'loadHeight', 0.1)
+    rc, out = fc.run(['packedBed'], cwd=case, check=False,
+                     log='log.packedBed.bad')
+    assert rc != 0
+    for words in ('loadHeight 0.1', 'must lie in [0.2', 'static bed',
+                  'packedBedDict'):
+        assert words in out, words
+
+
+@pytest.mark.quick
+def test_parallel_balance_of_an_expanded_bed(tmp_path):
+    """validation/parallelBalance on a bed packed to 0.2 m whose snapshot
+    holds its solids evenly up to 0.3 m (rows 0-29 of 40): with the packed
+    bed's weights METIS splits the packed rows and one rank holds well over
+    half of the expanded bed; with loadHeight 0.3 each holds about half."""
+    case = fc.make_bed(str(tmp_path/'bed'))         # 14 x 40 cells of 1 cm
+    os.makedirs(os.path.join(case, '0.5'))
+    values = '\n'.join('0.5' if i // 14 < 30 else '0' for i in range(14*40))
+    with open(os.path.join(case, '0.5', 'kinematicCloud:alphas'), 'w') as f:
+        f.write('FoamFile { version 2.0; format ascii; class volScalarField;'
+                ' object kinematicCloud:alphas; }\ndimensions [0 0 0 0 0 0 0];'
+                '\ninternalField nonuniform List<scalar> %d\n(\n%s\n);\n'
+                'boundaryField {}\n' % (14*40, values))
+    _, out = fc.run([os.path.join(fc.ROOT, 'validation', 'parallelBalance'),
+                     '-case', case, '-loadHeight', '0.3'], cwd=str(tmp_path))
+    print(out)
+    shares = {m.group(1): float(m.group(2)) for m in re.finditer(
+        r'^(packed bed|loadHeight 0.3 m)\s+(\S+)', out, re.M)}
+    assert 'the parcels by 1 snapshot of' in out
+    assert shares['packed bed'] > 0.6
+    assert abs(shares['loadHeight 0.3 m'] - 0.5) < 0.05
+    # the case itself is untouched: no decomposition, no new weights
+    assert not os.path.exists(os.path.join(case, 'processor0'))
+
+
 def test_parallel_metis_conserves_parcels_and_mass(tmp_path):
     """decomposePar (metis), mpirun -np 2 -parallel, reconstructPar: the
     parcels and the solid mass are those of the initial bed."""

@@ -41,6 +41,13 @@ Description
     decomposePar's weightField, so that METIS balances the parcels (which
     sit in the lower part of the bed) and not the cells alone.
 
+    A fluidized bed expands: its parcels move into the cells above the
+    packed bed, and a decomposition balanced on the packed bed is not
+    balanced on the running one. With loadHeight, the parcels' work is
+    spread evenly, by volume, over the cells whose centres lie below that
+    height instead: a height of the expanded bed, e.g. twice the height
+    below which the running bed holds half its solids.
+
 Usage
     packedBed
 
@@ -53,6 +60,7 @@ Usage
     seed            1;
     loadField       parcelLoad;         // optional: cell weights, and
     parcelCost      1;                  // a parcel's work against a cell's
+    loadHeight      0.13;               // optional: m, the expanded bed's
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
@@ -215,18 +223,61 @@ int main(int argc, char *argv[])
             dimensionedScalar("one", dimless, 1.0),
             zeroGradientFvPatchScalarField::typeName
         );
-        const meshSearch search(mesh);
-        for (const point& p : positions)
+        scalar loadHeight = 0;
+        if (bedDict.readIfPresent("loadHeight", loadHeight))
         {
-            const label celli = search.findCell(p);
-            if (celli >= 0)
+            if (!(loadHeight >= bedHeight && loadHeight <= bb.span().y()))
             {
-                load[celli] += parcelCost;
+                FatalIOErrorInFunction(bedDict)
+                    << "loadHeight " << loadHeight << " m: must lie in ["
+                    << bedHeight << ", " << bb.span().y() << "], from the"
+                    << " static bed's height to the mesh's (give the bed's"
+                    << " time-averaged height)" << exit(FatalIOError);
             }
+            // The parcels' work spread over the expanded bed, by volume
+            const scalarField& V = mesh.V();
+            const vectorField& C = mesh.C();
+            scalar Vload = 0;
+            forAll(C, celli)
+            {
+                if (C[celli].y() - bb.min().y() < loadHeight)
+                {
+                    Vload += V[celli];
+                }
+            }
+            if (!(Vload > 0))
+            {
+                FatalIOErrorInFunction(bedDict)
+                    << "loadHeight " << loadHeight << " m: no cell centre"
+                    << " lies below it" << exit(FatalIOError);
+            }
+            forAll(C, celli)
+            {
+                if (C[celli].y() - bb.min().y() < loadHeight)
+                {
+                    load[celli] += parcelCost*n*V[celli]/Vload;
+                }
+            }
+            Info<< "packedBed: cell weights 1 + " << parcelCost
+                << " per parcel, the parcels spread over the cells below "
+                << loadHeight << " m";
+        }
+        else
+        {
+            const meshSearch search(mesh);
+            for (const point& p : positions)
+            {
+                const label celli = search.findCell(p);
+                if (celli >= 0)
+                {
+                    load[celli] += parcelCost;
+                }
+            }
+            Info<< "packedBed: cell weights 1 + " << parcelCost
+                << " per parcel in its cell";
         }
         load.write();
-        Info<< "packedBed: cell weights 1 + " << parcelCost
-            << " per parcel written to " << load.objectPath() << nl << endl;
+        Info<< ", written to " << load.objectPath() << nl << endl;
     }
 
     Info<< "packedBed: " << n << " parcels of " << nParticle

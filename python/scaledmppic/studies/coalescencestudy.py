@@ -306,23 +306,42 @@ def plot(out, results):
     except ImportError:
         print('coalescenceStudy: no matplotlib; no chart')
         return
-    fig, ax = plt.subplots(figsize=(6, 4))
-    shown = set()           # a correlation line per bed (grid)
+    # one panel per grid (bed), a colour per run, Darton's line in each
+    grids = []
     for r in results:
-        b = r.get('bubbling_check', {}).get('coalescence') or {}
-        h, d = b.get('band_mid_heights_m'), r.get('bubble_d')
-        if not h or not d:
-            continue
-        pts = [(x, 100*y) for x, y in zip(h, d) if y is not None]
-        if pts:
-            ax.plot(*zip(*pts), 'o-', label='%s n_p %d (%s)' % (
-                r['candidate'], r['n_p'], r['grid']))
-        if r.get('darton') and r['grid'] not in shown:
-            ax.plot(h, [100*y for y in r['darton']], 'k--',
-                    label='Darton et al. (1977), %s' % r['grid'])
-            shown.add(r['grid'])
-    ax.set_xlabel('height of the fifth of the bed (m)')
-    ax.set_ylabel('median bubble diameter (cm)')
-    ax.legend(fontsize=7)
+        if r.get('bubble_d') and r['grid'] not in grids:
+            grids.append(r['grid'])
+    if not grids:
+        return
+    fig, axes = plt.subplots(1, len(grids), figsize=(5.5*len(grids), 4.5),
+                             squeeze=False)
+    colours = plt.get_cmap('tab20').colors
+    for ax, grid in zip(axes[0], grids):
+        runs = [r for r in results if r['grid'] == grid]
+        first_window = runs[0].get('window_s')     # others are labelled
+        shown = False
+        for i, r in enumerate(runs):
+            b = r.get('bubbling_check', {}).get('coalescence') or {}
+            h, d = b.get('band_mid_heights_m'), r.get('bubble_d')
+            if not h or not d:
+                continue
+            pts = [(x, 100*y) for x, y in zip(h, d) if y is not None]
+            if pts:
+                ax.plot(*zip(*pts), 'o-', color=colours[i % len(colours)],
+                        label='%s, n_p %d%s%s' % (
+                            r['candidate'], r['n_p'],
+                            '' if (r.get('seed') or 1) == 1
+                            else ', seed %d' % r['seed'],
+                            '' if r.get('window_s') == first_window
+                            else ', %s s' % r.get('window_s')))
+            if r.get('darton') and not shown:
+                ax.plot(h, [100*y for y in r['darton']], 'k--', lw=2,
+                        label='Darton et al. (1977)')
+                shown = True
+        ax.set_title('%s cells' % grid)
+        ax.set_xlabel('height of the fifth of the bed (m)')
+        ax.set_ylabel('median bubble diameter (cm)')
+        ax.set_ylim(bottom=0)
+        ax.legend(fontsize=6.5, ncol=2 if len(runs) > 8 else 1)
     fig.tight_layout()
     fig.savefig(os.path.join(out, 'bubble-diameter.png'), dpi=100)
