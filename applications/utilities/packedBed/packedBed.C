@@ -60,7 +60,7 @@ Usage
     seed            1;
     loadField       parcelLoad;         // optional: cell weights, and
     parcelCost      1;                  // a parcel's work against a cell's
-    loadHeight      0.13;               // optional: m, the expanded bed's
+    loadHeight      0.6;                // optional: m, of the expanded bed
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
@@ -231,8 +231,8 @@ int main(int argc, char *argv[])
                 FatalIOErrorInFunction(bedDict)
                     << "loadHeight " << loadHeight << " m: must lie in ["
                     << bedHeight << ", " << bb.span().y() << "], from the"
-                    << " static bed's height to the mesh's (give the bed's"
-                    << " time-averaged height)" << exit(FatalIOError);
+                    << " static bed's height to the mesh's (a height of the"
+                    << " expanded bed)" << exit(FatalIOError);
             }
             // The parcels' work spread over the expanded bed, by volume
             const scalarField& V = mesh.V();
