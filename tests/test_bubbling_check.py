@@ -1,7 +1,8 @@
 # -----------------------------------------------------------------------------
 # validation/bubblingCheck on a run that was continued: the inlet pressure
 # of every run part is read (a restart writes its function objects' tables
-# into a folder of its own), not only the first part's.
+# into a folder of its own), not only the first part's; and the check
+# states the slowest rise it counts (a cell per snapshot interval).
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
 import json
@@ -35,3 +36,5 @@ def test_continued_run_reads_every_part(tmp_path):
     # 0.05 s windows over 0-0.3 s: both parts (the first alone gives 2)
     assert res['pressure_windows'] >= 5, res['pressure_windows']
     assert abs(res['to_s'] - 0.3) < 1e-9
+    # the slowest rise counted: a cell (0.4 m / 40 rows) per 0.05 s
+    assert abs(res['rise_threshold_m_s'] - 0.01/0.05) < 1e-9

@@ -76,6 +76,9 @@ def tracked(case, t0, t1):
     snaps, dt, dy, _ = snapshots(case, t0, t1)
     res = bubbles.track(snaps, dt=dt, cell=dy)
     res['snapshot_interval_s'] = dt
+    # a rising step is a cell or more per snapshot interval: slower
+    # bubbles are not counted as rising (snapshots further apart count them)
+    res['rise_threshold_m_s'] = bubbles.MIN_RISE*dy/dt
     return res
 
 
@@ -135,6 +138,9 @@ def run(a):
                to_s=t_end)
     res.update(bubbles.track(snaps, dt=dt, cell=dy))
     res['snapshot_interval_s'] = dt
+    # a rising step is a cell or more per snapshot interval: slower
+    # bubbles are not counted as rising (snapshots further apart count them)
+    res['rise_threshold_m_s'] = bubbles.MIN_RISE*dy/dt
     heights = [(bubbles.surface_row(g) + 1)*dy for g in snaps]
     res['mean_bed_height_m'] = float(np.mean(heights))
     res['coalescence'] = coalescence.measure(snaps, cell=float(dy))
