@@ -171,6 +171,12 @@ def test_parallel_balance_of_an_expanded_bed(tmp_path):
     assert abs(shares['loadHeight 0.3 m'] - 0.5) < 0.05
     # the case itself is untouched: no decomposition, no new weights
     assert not os.path.exists(os.path.join(case, 'processor0'))
+    # a loadHeight below the static bed: packedBed's error, no traceback
+    rc, out = fc.run([os.path.join(fc.ROOT, 'validation', 'parallelBalance'),
+                      '-case', case, '-loadHeight', '0.1'], cwd=str(tmp_path),
+                     check=False)
+    assert rc == 2 and 'Traceback' not in out, out
+    assert 'packedBed failed with loadHeight 0.1' in out
 
 
 def test_parallel_metis_conserves_parcels_and_mass(tmp_path):

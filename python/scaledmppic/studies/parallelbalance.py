@@ -40,9 +40,14 @@ def decompose(case, load_height, nranks):
     else:
         fc.foam_set(case, pbd, 'loadHeight', load_height)
     fc.foam_set(case, 'system/decomposeParDict', 'numberOfSubdomains', nranks)
-    fc.run(['packedBed'], cwd=case, log='log.packedBed')
-    fc.run(['decomposePar', '-cellDist', '-force'], cwd=case,
-           log='log.decomposePar')
+    for cmd in (['packedBed'], ['decomposePar', '-cellDist', '-force']):
+        rc, out = fc.run(cmd, cwd=case, check=False, log='log.' + cmd[0])
+        if rc != 0:     # e.g. a loadHeight below the static bed
+            error = out[out.find('FOAM FATAL'):].strip().splitlines()
+            raise UsageError('%s failed%s: %s' % (
+                cmd[0], '' if load_height is None
+                else ' with loadHeight %g' % load_height,
+                ' '.join(error[1:3]) if error else out[-300:]))
     return np.array(foamio.read_internal(
         os.path.join(case, '0', 'cellDist'))).astype(int)
 
@@ -59,7 +64,7 @@ def run(a):
     if a.profile and not os.path.isfile(a.profile):
         raise UsageError('-profile %s: no such file (a kept result.json)'
                          % a.profile)
-    heights = [None] + [h for h in a.loadHeight]
+    heights = [None] + list(a.loadHeight)
     work = tempfile.mkdtemp(prefix='parallelBalance-')
     try:
         copy = os.path.join(work, 'case')
