@@ -70,16 +70,21 @@ def snapshot_spacing(times):
     return float(dts.mean())
 
 
-def tracked(case, t0, t1):
-    """The tracked bubbles' figures over [t0, t1] (scaledmppic.bubbles.track)
-    with the snapshots' spacing; ValueError as snapshots()."""
-    snaps, dt, dy, _ = snapshots(case, t0, t1)
+def track_snapshots(snaps, dt, dy):
+    """scaledmppic.bubbles.track's figures with the snapshots' spacing and
+    the slowest rise counted: a rising step is a cell or more per snapshot
+    interval (snapshots further apart count slower bubbles)."""
     res = bubbles.track(snaps, dt=dt, cell=dy)
     res['snapshot_interval_s'] = dt
-    # a rising step is a cell or more per snapshot interval: slower
-    # bubbles are not counted as rising (snapshots further apart count them)
     res['rise_threshold_m_s'] = bubbles.MIN_RISE*dy/dt
     return res
+
+
+def tracked(case, t0, t1):
+    """The tracked bubbles' figures over [t0, t1] (track_snapshots);
+    ValueError as snapshots()."""
+    snaps, dt, dy, _ = snapshots(case, t0, t1)
+    return track_snapshots(snaps, dt, dy)
 
 
 def bubble_size_correlation(case, coal):
@@ -136,11 +141,7 @@ def run(a):
     # which name no path of the machine they were made on
     res = dict(case=os.path.basename(os.path.abspath(case)), from_s=t0,
                to_s=t_end)
-    res.update(bubbles.track(snaps, dt=dt, cell=dy))
-    res['snapshot_interval_s'] = dt
-    # a rising step is a cell or more per snapshot interval: slower
-    # bubbles are not counted as rising (snapshots further apart count them)
-    res['rise_threshold_m_s'] = bubbles.MIN_RISE*dy/dt
+    res.update(track_snapshots(snaps, dt, dy))
     heights = [(bubbles.surface_row(g) + 1)*dy for g in snaps]
     res['mean_bed_height_m'] = float(np.mean(heights))
     res['coalescence'] = coalescence.measure(snaps, cell=float(dy))

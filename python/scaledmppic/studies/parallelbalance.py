@@ -17,8 +17,7 @@ from ..commands import UsageError
 
 def rank_shares(ranks, weights, nranks):
     """Each rank's share of the weights (per cell) of one field."""
-    total = weights.sum()
-    return np.array([weights[ranks == r].sum()/total for r in range(nranks)])
+    return np.bincount(ranks, weights=weights, minlength=nranks)/weights.sum()
 
 
 def profile_weights(result, y):
