@@ -2,7 +2,8 @@
 # validation/bubblingCheck on a run that was continued: the inlet pressure
 # of every run part is read (a restart writes its function objects' tables
 # into a folder of its own), not only the first part's; and the check
-# states the slowest rise it counts (a cell per snapshot interval).
+# states the slowest rise it counts (a cell per pair of snapshots, a stride
+# of intervals apart).
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
 import json
@@ -36,5 +37,9 @@ def test_continued_run_reads_every_part(tmp_path):
     # 0.05 s windows over 0-0.3 s: both parts (the first alone gives 2)
     assert res['pressure_windows'] >= 5, res['pressure_windows']
     assert abs(res['to_s'] - 0.3) < 1e-9
-    # the slowest rise counted: a cell (0.4 m / 40 rows) per 0.05 s
-    assert abs(res['rise_threshold_m_s'] - 0.01/0.05) < 1e-9
+    # the slowest rise counted: a cell (0.4 m / 40 rows) per pair. A pair of
+    # consecutive snapshots (0.2 m/s) would be faster than 0.25 sqrt(g D) of
+    # the smallest bubble (D = sqrt(36/pi) cells = 3.385 cm: 0.144 m/s), so
+    # a pair spans two intervals: 0.1 m/s
+    assert res['pair_stride'] == 2, res['pair_stride']
+    assert abs(res['rise_threshold_m_s'] - 0.01/0.1) < 1e-9

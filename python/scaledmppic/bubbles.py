@@ -14,15 +14,23 @@
 # that a strip along a wall, or a gap of one or two cells, is not one). A
 # bed with no row above SURFACE_EPS has no surface and no bubbles.
 #
-# Tracking: the bubbles of two consecutive snapshots are paired one to one,
-# nearest centroids first, when their centroids are within MATCH_CELLS
-# cells plus the larger bubble's equivalent radius of each other. A paired
-# bubble rises when its centroid moved up by at least one cell (MIN_RISE);
-# a void that stays where it is, its edge flickering, moves less. Only a
-# bubble that rises over MIN_STEPS pairs in a row counts (voids that come
-# and go at random places meet a void above them by chance, but not twice
-# in a row). A bed bubbles when such a bubble rises in at least a quarter
-# of the snapshot pairs. The figures: bubbles per snapshot, their equivalent
+# Tracking: the bubbles of two snapshots `stride` intervals apart (a pair)
+# are paired one to one, nearest centroids first, when their centroids are
+# within MATCH_CELLS cells plus the larger bubble's equivalent radius of
+# each other. A paired bubble rises when its centroid moved up by at least
+# one cell (MIN_RISE); a void that stays where it is, its edge flickering,
+# moves less. Only a bubble that rises over MIN_STEPS pairs in a row counts
+# (voids that come and go at random places meet a void above them by
+# chance, but not twice in a row). A bed bubbles when such a bubble rises
+# in at least a quarter of the pairs. A cell per pair is the slowest rise
+# counted, so the stride (pair_stride) makes it no faster than
+# MIN_RISE_SPEED sqrt(g D) of the smallest bubble found (D of a BLOCK x
+# BLOCK block): the bubbles of our pseudo-2D beds rise at 0.35-0.61
+# sqrt(g D) of their median D (bed 1 quick 0.51-0.61, bed 2 quick
+# 0.35-0.47), and with snapshots 0.02 s apart on 6.7 mm cells a cell per
+# interval (0.33 m/s) is faster than bed 2's bubbles (0.20-0.27 m/s): a
+# stride of 1 called 4 of 5 bubbling runs "not bubbling". Every snapshot
+# starts a pair (k with k + stride), so no snapshot is left out. The figures: bubbles per snapshot, their equivalent
 # diameters sqrt(4 A / pi), the rise velocities of the tracked pairs, and
 # the lateral distribution of the rising bubbles (the share in the central
 # half of the width against the two outer quarters), and the rising
@@ -44,6 +52,8 @@ SURFACE_MARGIN = 2
 BLOCK = 3
 MATCH_CELLS = 3.0
 MIN_RISE = 1.0
+MIN_RISE_SPEED = 0.25
+GRAVITY = 9.81
 MIN_STEPS = 2
 RISING_SHARE = 0.25
 
@@ -123,34 +133,50 @@ def pair(before, after):
     return out
 
 
-def track(snapshots, dt=1.0, cell=1.0):
+def smallest_diameter():
+    """The equivalent diameter of the smallest bubble found, in cells: a
+    BLOCK x BLOCK block."""
+    return math.sqrt(4*BLOCK*BLOCK/math.pi)
+
+
+def pair_stride(dt, cell):
+    """The fewest snapshot intervals (dt, s) a pair must span so that a rise
+    of MIN_RISE cells (of size cell, m) over it is no faster than
+    MIN_RISE_SPEED sqrt(g D) of the smallest bubble found."""
+    slowest = MIN_RISE_SPEED*math.sqrt(GRAVITY*smallest_diameter()*cell)
+    return max(1, math.ceil(MIN_RISE*cell/(dt*slowest) - 1e-9))
+
+
+def track(snapshots, dt=1.0, cell=1.0, stride=1):
     """Bubbles over a sequence of snapshots (equally spaced by dt, cells of
-    size cell): a dict of figures (see the header) and the verdict."""
+    size cell), each paired with the one stride intervals later: a dict of
+    figures (see the header) and the verdict."""
     found = [find_bubbles(g) for g in snapshots]
     nx = snapshots[0].shape[1] if snapshots else 1
-    # the rising steps between consecutive snapshots: (k, i, j, rise)
+    s = int(stride)
+    # the rising steps over each pair (k, k + s): (k, i, j, rise)
     steps = []
-    for k, (before, after) in enumerate(zip(found[:-1], found[1:])):
-        for i, j in pair(before, after):
-            rise = after[j]['row'] - before[i]['row']
+    for k in range(len(found) - s):
+        for i, j in pair(found[k], found[k + s]):
+            rise = found[k + s][j]['row'] - found[k][i]['row']
             if rise >= MIN_RISE:
                 steps.append((k, i, j, rise))
     # the rising steps that end at / start from each bubble, chained
     back, fwd = {}, {}
     for k, i, j, _ in steps:
-        back[(k + 1, j)] = back.get((k, i), 0) + 1
+        back[(k + s, j)] = back.get((k, i), 0) + 1
     for k, i, j, _ in reversed(steps):
-        fwd[(k, i)] = fwd.get((k + 1, j), 0) + 1
-    pairs = max(len(found) - 1, 0)
+        fwd[(k, i)] = fwd.get((k + s, j), 0) + 1
+    pairs = max(len(found) - s, 0)
     counted, rises, cols = set(), [], []
     chains = 0
     for k, i, j, rise in steps:
         # a step of a bubble that rises over MIN_STEPS steps in a row
-        if back.get((k, i), 0) + 1 + fwd.get((k + 1, j), 0) >= MIN_STEPS:
+        if back.get((k, i), 0) + 1 + fwd.get((k + s, j), 0) >= MIN_STEPS:
             counted.add(k)
             chains += back.get((k, i), 0) == 0     # its first rising step
-            rises.append(rise*cell/dt)
-            cols.append(0.5*(found[k][i]['col'] + found[k + 1][j]['col']))
+            rises.append(rise*cell/(s*dt))
+            cols.append(0.5*(found[k][i]['col'] + found[k + s][j]['col']))
     diameters = [b['diameter']*cell for f in found for b in f]
     cols = np.array(cols)
     central = (cols + 0.5 >= 0.25*nx) & (cols + 0.5 <= 0.75*nx)
@@ -168,10 +194,12 @@ def track(snapshots, dt=1.0, cell=1.0):
                                      if rises else None),
                rising_share_central_half=(float(central.mean())
                                           if len(cols) else None),
-               # the bubbles seen rising (each chain of rising steps once),
-               # per second of the snapshots' span
-               rising_bubbles=chains,
-               rising_bubbles_per_s=(chains/(pairs*dt) if pairs else 0.0))
+               # the bubbles seen rising (each chain of rising steps once;
+               # each of the s interleaved sequences of pairs sees a bubble
+               # once), and per second of the snapshots' span
+               pair_stride=s,
+               rising_bubbles=chains/s,
+               rising_bubbles_per_s=(chains/(s*pairs*dt) if pairs else 0.0))
     res['bubbling'] = bool(pairs > 0 and len(counted) >= RISING_SHARE*pairs)
     return res
 

@@ -2,7 +2,8 @@
 # The bubbling check (scaledmppic.bubbles, validation/bubblingCheck) on
 # synthetic snapshots: it must reject a bed at rest, a noisy bed whose voids
 # come and go at random, a void that stays put with a flickering edge, and
-# void strips along the walls, and accept a bubble that rises. (The real bed
+# void strips along the walls, and accept a bubble that rises (a slow one
+# over pairs of snapshots further apart). (The real bed
 # 1 quick run is accepted in tests/test_tutorials.py.)
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
@@ -40,9 +41,11 @@ def test_a_bed_without_a_surface_has_no_bubble():
     assert bubbles.find_bubbles(np.full((NY, NX), 0.1)) == []
 
 
-def test_random_voids_do_not_bubble():
+@pytest.mark.parametrize('stride', [1, 3])
+def test_random_voids_do_not_bubble(stride):
     """Noise (eps_s 0.55 +- 0.1) and three 4 x 4 voids a snapshot at random
-    places: they meet a void above them by chance, not twice in a row."""
+    places: they meet a void above them by chance, not twice in a row, over
+    pairs of consecutive snapshots or of snapshots three apart."""
     rng = np.random.default_rng(7)
     verdicts = []
     for draw in range(20):
@@ -52,15 +55,17 @@ def test_random_voids_do_not_bubble():
             for _ in range(3):
                 void(g, rng.integers(0, BED - 8), rng.integers(0, NX - 4), 4)
             snaps.append(g)
-        res = bubbles.track(snaps)
+        res = bubbles.track(snaps, stride=stride)
         assert res['snapshots_with_bubbles'] > 30     # voids were found
         verdicts.append(res['bubbling'])
     assert not any(verdicts), verdicts
 
 
-def test_a_void_that_stays_put_does_not_bubble():
+@pytest.mark.parametrize('stride', [1, 3])
+def test_a_void_that_stays_put_does_not_bubble(stride):
     """A 5 x 5 void at mid-bed whose edge cells flicker (each edge cell of
-    a 7 x 7 frame void at random half the time)."""
+    a 7 x 7 frame void at random half the time), over pairs of consecutive
+    snapshots or of snapshots three apart."""
     rng = np.random.default_rng(3)
     snaps = []
     for _ in range(41):
@@ -70,7 +75,7 @@ def test_a_void_that_stays_put_does_not_bubble():
         flick = frame & (rng.random((7, 7)) < 0.5)
         g[27:34, 9:16][flick] = 0.05
         snaps.append(g)
-    res = bubbles.track(snaps)
+    res = bubbles.track(snaps, stride=stride)
     assert res['snapshots_with_bubbles'] == 41
     assert not res['bubbling'] and res['pairs_with_rising_bubble'] <= 4
 
@@ -104,6 +109,38 @@ def test_rising_bubbles_bubble():
     # two bubbles: the first over snapshots 0-24, the second from 25 on
     assert res['rising_bubbles'] == 2
     assert abs(res['rising_bubbles_per_s'] - 2/(40*0.05)) < 1e-9
+
+
+def test_a_slow_bubble_counts_over_a_longer_pair():
+    """A 5 x 5 bubble rising one cell every second snapshot: between
+    consecutive snapshots it rises a cell only in every second pair, never
+    twice in a row (not bubbling); paired two intervals apart it rises a
+    cell in every pair."""
+    rng = np.random.default_rng(9)
+    snaps = [void(bed(rng, 0.05), 2 + k//2, 12, 5) for k in range(41)]
+    res = bubbles.track(snaps, dt=0.02, cell=0.005)
+    assert not res['bubbling'] and res['rise_velocity_median'] is None
+    res = bubbles.track(snaps, dt=0.02, cell=0.005, stride=2)
+    assert res['bubbling'] and res['pair_stride'] == 2
+    assert res['snapshot_pairs'] == 39 and res['pairs_with_rising_bubble'] == 39
+    # a cell per 0.04 s; one bubble, seen by each of the two interleaved
+    # sequences of pairs
+    assert abs(res['rise_velocity_median'] - 0.005/0.04) < 1e-9
+    assert res['rising_bubbles'] == 1
+    assert abs(res['rising_bubbles_per_s'] - 1/(39*0.02)) < 1e-9
+
+
+def test_the_stride_makes_a_cell_per_pair_slower_than_small_bubbles():
+    """The slowest rise counted is no faster than 0.25 sqrt(g D) of a 3 x 3
+    block's D = sqrt(36/pi) = 3.385 cells: on 5 mm cells 0.25 sqrt(9.81 *
+    0.016926) = 0.1019 m/s; a cell per 0.05 s (0.1 m/s) is slower, a cell
+    per 0.02 s needs three intervals (0.125 m/s for two is faster); on 6.66
+    mm cells (bed 2 quick) 0.1176 m/s: three intervals of 0.02 s."""
+    assert bubbles.pair_stride(0.05, 0.005) == 1
+    assert bubbles.pair_stride(0.02, 0.005) == 3
+    assert bubbles.pair_stride(0.04, 0.005) == 2
+    assert bubbles.pair_stride(0.02, 2.464/370) == 3
+    assert bubbles.pair_stride(1.0, 0.005) == 1
 
 
 def test_red_noise_has_no_1_to_5_hz_peak():

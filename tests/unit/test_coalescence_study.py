@@ -26,7 +26,7 @@ def options(tmp_path, **kw):
              candidates=['tutorial'], time=10.0, statsFrom=3.0, window=2.0,
              fine=0.02, seeds=[1], runs=str(tmp_path / 'runs'),
              out=str(tmp_path / 'out'),
-             reportOnly=True)
+             reportOnly=True, remeasure=False)
     a.update(kw)
     return argparse.Namespace(**a)
 
@@ -162,3 +162,21 @@ def test_the_default_n_p_is_the_tutorial_s_own(tmp_path):
         cs.run(a)
     assert a.np == 4000
     assert cs.Case(a, 'tutorial', 1).name == 'bed2-quick-similarity-np4000-tutorial'
+
+
+def test_the_summary_states_each_row_s_slowest_rise():
+    """A result kept before the pairs had a stride counts a cell per
+    snapshot interval: bed 1 quick's 5 mm cells (1 m / 200 rows) 0.02 s
+    apart, 0.25 m/s; one with a stride says its own."""
+    old = dict(case='bed1-quick-similarity-np1000-tutorial', grid='28x200',
+               bubbling_check=dict(snapshot_interval_s=0.02))
+    row = cs.summary_row(old)
+    assert row['pair_stride'] == 1 and float(row['rise_threshold_m_s']) == 0.25
+    new = dict(case='bed2-quick-similarity-np4000-tutorial', grid='40x370',
+               bubbling_check=dict(snapshot_interval_s=0.02, pair_stride=3,
+                                   rise_threshold_m_s=0.111))
+    row = cs.summary_row(new)
+    assert row['pair_stride'] == 3 and row['rise_threshold_m_s'] == '0.111'
+    # a run that failed has no tracking: no stride either
+    assert cs.summary_row(dict(case='x', outcome='failed'))['pair_stride'] \
+        is None

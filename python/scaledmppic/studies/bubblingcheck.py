@@ -71,12 +71,13 @@ def snapshot_spacing(times):
 
 
 def track_snapshots(snaps, dt, dy):
-    """scaledmppic.bubbles.track's figures with the snapshots' spacing and
-    the slowest rise counted: a rising step is a cell or more per snapshot
-    interval (snapshots further apart count slower bubbles)."""
-    res = bubbles.track(snaps, dt=dt, cell=dy)
+    """scaledmppic.bubbles.track's figures with the snapshots' spacing, the
+    pairs' stride (bubbles.pair_stride) and the slowest rise counted: a
+    cell or more per pair."""
+    stride = bubbles.pair_stride(dt, dy)
+    res = bubbles.track(snaps, dt=dt, cell=dy, stride=stride)
     res['snapshot_interval_s'] = dt
-    res['rise_threshold_m_s'] = bubbles.MIN_RISE*dy/dt
+    res['rise_threshold_m_s'] = bubbles.MIN_RISE*dy/(stride*dt)
     return res
 
 

@@ -54,7 +54,11 @@ SUMMARY = ['case', 'candidate', 'grid', 'n_p', 'method', 'window_s',
            'bed_height_error', 'p_rms_error', 'stats_s', 'seed',
            # bed 2's profile height
            'core_vp_075', 'core_vp_075_err', 'wall_vp_075', 'wall_vp_075_err',
-           'core_annulus_075']
+           'core_annulus_075',
+           # the tracking's pairs: snapshot intervals a pair spans, the
+           # slowest rise counted (kept before the stride existed: 1, a
+           # cell per snapshot interval)
+           'pair_stride', 'rise_threshold_m_s']
 
 
 def height_tag(h):
@@ -194,6 +198,31 @@ class Case:
         out['cpu_s_per_sim_s'] = cpu/simulated if simulated > 0 else None
         return out
 
+    def remeasure(self):
+        """Measure a finished run again from its case folder (after a change
+        of what is measured); its CPU time is kept when the case has none.
+        Says so and does nothing when the run or its folder is gone."""
+        old = self.result()
+        if not old or old.get('outcome', 'ok') != 'ok' \
+                or not os.path.isdir(self.case):
+            print('coalescenceStudy: %s: %s, not measured again'
+                  % (self.name, 'no folder ' + self.case if old
+                     and old.get('outcome', 'ok') == 'ok'
+                     else 'no finished run'), flush=True)
+            return False
+        res = self.measure()
+        res['outcome'] = 'ok'
+        if res.get('cpu_s_per_sim_s') is None:
+            res['cpu_s_per_sim_s'] = old.get('cpu_s_per_sim_s')
+        self.save(res)
+        b = res['bubbling_check']
+        print('coalescenceStudy: %s measured again: bubbling %s (was %s), '
+              'rising in %d of %d pairs of %d intervals'
+              % (self.name, res['bubbling'], old.get('bubbling'),
+                 b['pairs_with_rising_bubble'], b['snapshot_pairs'],
+                 b['pair_stride']), flush=True)
+        return True
+
     def save(self, res):
         os.makedirs(os.path.dirname(self.kept), exist_ok=True)
         json.dump(res, open(self.kept, 'w'), indent=1)
@@ -213,7 +242,23 @@ def summary_row(r):
     row['bubble_d_by_band'] = joined(r.get('bubble_d'))
     row['bubbles_by_band'] = joined(r.get('bubbles_by_band'))
     row['darton_by_band'] = joined(r.get('darton'))
+    b = r.get('bubbling_check') or {}
+    if b:
+        stride = b.get('pair_stride', 1)
+        threshold = b.get('rise_threshold_m_s')
+        if threshold is None:
+            threshold = cell_height(r)/(stride*b['snapshot_interval_s'])
+        row['pair_stride'] = stride
+        row['rise_threshold_m_s'] = '%.4g' % threshold
     return row
+
+
+def cell_height(r):
+    """The cell height (m) of a kept result's run, from its bed's
+    tutorial and the grid it names."""
+    bed = r['case'].split('-')[0][len('bed'):]
+    ny = int(r['grid'].split('x')[1])
+    return case_setting(sweep.tutorial_dir(bed), 'height')/ny
 
 
 def kept_results(out):
@@ -265,6 +310,9 @@ def run(a):
     os.makedirs(a.out, exist_ok=True)
     for c, seed in [(c, s) for c in a.candidates for s in a.seeds]:
         case = Case(a, c, seed)
+        if a.remeasure:
+            case.remeasure()
+            continue
         if case.result() or a.reportOnly:
             continue
         try:

@@ -53,7 +53,8 @@ WRITE_FLAG = 'writeInProgress'   # the solver's flag (solverControls)
 # high in its caseSettings (lostHeight: the reference bed at 2 U_mf)
 LOST_SHARE, LOST_HEIGHT = 0.05, 1.2
 # what a seeded run keeps of validation/bubblingCheck's tracking
-BUBBLE_FIGURES = ('snapshots', 'snapshot_interval_s', 'bubbles_per_snapshot',
+BUBBLE_FIGURES = ('snapshots', 'snapshot_interval_s', 'pair_stride',
+                  'bubbles_per_snapshot',
                   'pairs_with_rising_bubble', 'snapshot_pairs',
                   'bubble_diameter_median', 'rise_velocity_median',
                   'rising_bubbles', 'rising_bubbles_per_s',
