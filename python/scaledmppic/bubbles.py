@@ -147,6 +147,19 @@ def pair_stride(dt, cell):
     return max(1, math.ceil(MIN_RISE*cell/(dt*slowest) - 1e-9))
 
 
+def pairing_limit(dt, cell, stride):
+    """The fastest rise (m/s) at which the smallest bubble found can still
+    be paired: MATCH_CELLS plus its radius per pair. Snapshots too far
+    apart lose bubbles that rise faster."""
+    return (MATCH_CELLS + 0.5*smallest_diameter())*cell/(stride*dt)
+
+
+def typical_rise(cell):
+    """0.5 sqrt(g D) of the smallest bubble found (m/s), about what the
+    beds' bubbles rise at (0.35-0.61 sqrt(g D), the header)."""
+    return 0.5*math.sqrt(GRAVITY*smallest_diameter()*cell)
+
+
 def track(snapshots, dt=1.0, cell=1.0, stride=1):
     """Bubbles over a sequence of snapshots (equally spaced by dt, cells of
     size cell), each paired with the one stride intervals later: a dict of

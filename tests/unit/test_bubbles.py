@@ -143,6 +143,20 @@ def test_the_stride_makes_a_cell_per_pair_slower_than_small_bubbles():
     assert bubbles.pair_stride(1.0, 0.005) == 1
 
 
+def test_snapshots_too_far_apart_lose_the_bubbles():
+    """A smallest bubble (3.385 cells) is paired within 3 + 1.69 cells: on 2
+    mm cells 0.1 s apart up to 0.094 m/s, slower than 0.5 sqrt(g D) =
+    0.129 m/s; 0.02 s apart, at stride 2, up to 0.234 m/s. A bubble rising
+    six cells a snapshot is lost."""
+    assert abs(bubbles.pairing_limit(0.1, 0.002, 1) - 0.0938) < 1e-4
+    assert abs(bubbles.typical_rise(0.002) - 0.1289) < 1e-4
+    assert abs(bubbles.pairing_limit(0.02, 0.002, 2) - 0.2346) < 1e-4
+    rng = np.random.default_rng(5)
+    snaps = [void(bed(rng, 0.05), 2 + (6*k) % (BED - 10), 12, 5)
+             for k in range(41)]
+    assert bubbles.track(snaps)['rising_steps'] == 0
+
+
 def test_red_noise_has_no_1_to_5_hz_peak():
     """AR(1) noise of a 0.15 s memory sampled every 0.05 s has most of its
     power at 1-5 Hz in a short window: against red noise it is no peak; a
