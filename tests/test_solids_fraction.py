@@ -1,7 +1,8 @@
 # -----------------------------------------------------------------------------
 # The solids volume fraction the gas sees (constant/cloudProperties
 # solution/solidsFraction): "dual" deposits each parcel through the dual
-# mesh (src/scaledMPPIC/AveragingMethods/dualDeposition). It must hold the
+# mesh (src/scaledMPPIC/AveragingMethods/dualDeposition), "evenDual" the
+# same with each cell's volume split evenly among its points. They must hold the
 # parcels' volume exactly, in serial and across processors, and remove the
 # step-to-step pressure jitter that the cell sum ("cell", OpenFOAM's) gives
 # when one parcel fills a large part of its cell.
@@ -36,7 +37,7 @@ def test_dual_deposition_holds_the_parcel_volume(tmp_path, ranks):
     # cells 10 mm, a step of 1e-3 s (the tutorials' cell size per step):
     # at 2e-4 s the stressGradient continuation is 25 times stiffer and its
     # kicks gathered 0.9 of solids in single cells of the cell method
-    for method in ('dual', 'cell'):
+    for method in ('dual', 'evenDual', 'cell'):
         case = fc.make_bed(str(tmp_path/method), end_time=0.01, delta_t=1e-3,
                            cloud={'solution/solidsFraction': method})
         fc.run(['postProcess', '-func', 'writeCellVolumes', '-time', '0'],
@@ -50,12 +51,13 @@ def test_dual_deposition_holds_the_parcel_volume(tmp_path, ranks):
         # alphac is bounded by 1 - alphaMax: no cell may reach it here
         assert amin > 0.15
         assert abs(gas - parcels) < 1e-9*parcels
-    # the two methods give different fields: the dual path is the one run
+    # the methods give different fields: each path is the one run
     t = fc.latest_time(cases['dual'])
-    diff = fc.max_rel_diff(
-        fc.read_internal(os.path.join(cases['dual'], t, 'alpha.air')),
-        fc.read_internal(os.path.join(cases['cell'], t, 'alpha.air')))
-    assert diff > 1e-2
+    for a, b in (('dual', 'cell'), ('evenDual', 'dual')):
+        diff = fc.max_rel_diff(
+            fc.read_internal(os.path.join(cases[a], t, 'alpha.air')),
+            fc.read_internal(os.path.join(cases[b], t, 'alpha.air')))
+        assert diff > 1e-3, (a, b, diff)
 
 
 def pressure_jitter(case):

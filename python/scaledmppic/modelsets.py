@@ -212,6 +212,52 @@ def explicit_isotropy(case):
     isotropy(case)
 
 
+# the tutorials' block, and the same block turned half a turn about the
+# vertical (x -> width - x, z -> depth - z): the same cells in space, but
+# numbered from the other wall, their faces' points in the other order
+BLOCK_VERTICES = """    (0      0       0)
+    ($width 0       0)
+    ($width $height 0)
+    (0      $height 0)
+    (0      0       $depth)
+    ($width 0       $depth)
+    ($width $height $depth)
+    (0      $height $depth)"""
+TURNED_VERTICES = """    ($width 0       $depth)
+    (0      0       $depth)
+    (0      $height $depth)
+    ($width $height $depth)
+    ($width 0       0)
+    (0      0       0)
+    (0      $height 0)
+    ($width $height 0)"""
+
+
+def mirrored_mesh(case):
+    """The mesh built from the other wall: the block turned half a turn
+    about the vertical, so that a bias that follows the mesh's numbering
+    or its faces' orientation changes sides and one of the physics does
+    not."""
+    replace_once(os.path.join(case, 'system', 'blockMeshDict'),
+                 BLOCK_VERTICES, TURNED_VERTICES)
+
+
+def even_dual_solids(case):
+    """The solids fraction the gas sees by the dual deposition with even
+    shares (solidsFraction evenDual: each cell's volume split equally among
+    its points) instead of the tetrahedra's volumes (dual)."""
+    replace_once(cloud_properties(case), '    solidsFraction  dual;',
+                 '    solidsFraction  evenDual;')
+
+
+def cell_gas_velocity(case):
+    """The gas velocity at a parcel from its cell (interpolation cell)
+    instead of the tet-wise linear cellPoint: the drag then sees no
+    interpolation whose tets are oriented by the mesh."""
+    replace_once(cloud_properties(case), '        U.air           cellPoint;',
+                 '        U.air           cell;')
+
+
 def wide_fast_bed(case):
     """wideBed and fastGas together: the bed 0.2 m wide at 3.0 U_mf."""
     wide_bed(case)

@@ -276,3 +276,18 @@ def core_annulus(vp, err):
     return dict(core_vp=vc, core_vp_error=ec, wall_vp=vw, wall_vp_error=ew,
                 core_up=vc > 2*ec, walls_down=vw < -2*ew,
                 pattern=bool(vc > 2*ec and vw < -2*ew))
+
+
+def wall_sides(values, err):
+    """The means over the left (low x) and the right (high x) walls'
+    columns, as core_annulus takes them together (the outer WALL_SHARE of
+    the width on each side), errors combined in quadrature: (left, its
+    error, right, its error). A bed whose circulation follows the mesh and
+    not the physics rises along one wall and falls along the other."""
+    values, err = np.asarray(values), np.asarray(err)
+    f = (np.arange(len(values)) + 0.5)/len(values)
+    out = []
+    for sel in (f < WALL_SHARE, f > 1 - WALL_SHARE):
+        out += [float(values[sel].mean()),
+                float(np.sqrt(np.sum(err[sel]**2))/sel.sum())]
+    return tuple(out)

@@ -180,3 +180,15 @@ def test_the_summary_states_each_row_s_slowest_rise():
     # a run that failed has no tracking: no stride either
     assert cs.summary_row(dict(case='x', outcome='failed'))['pair_stride'] \
         is None
+
+
+def test_each_wall_apart():
+    """Four columns: the outer quarter on each side is one column; eight:
+    two, their mean and their errors in quadrature over two."""
+    from scaledmppic import runmeasures as rm
+    assert rm.wall_sides([1, 2, 3, 4], [0.1, 0.2, 0.3, 0.4]) == \
+        (1.0, 0.1, 4.0, 0.4)
+    lv, le, rv, re_ = rm.wall_sides([1, 3, 0, 0, 0, 0, -2, -4],
+                                    [0.3, 0.4, 9, 9, 9, 9, 0.6, 0.8])
+    assert (lv, rv) == (2.0, -3.0)
+    assert abs(le - 0.25) < 1e-12 and abs(re_ - 0.5) < 1e-12

@@ -160,7 +160,28 @@ def test_the_drag_exponent_changes_once_and_names_an_edited_case(bed1):
     assert 'WenYuExponent' in str(e.value) and 'cloudProperties' in str(e.value)
 
 
-EDITED = ('constant/cloudProperties', '0.orig/U.air', 'system/caseSettings')
+def test_the_mirrored_mesh_is_the_same_block_turned_about_the_vertical(bed1):
+    """Vertex i of the turned block is vertex i of the tutorial's at x ->
+    width - x, z -> depth - z (a rotation: the block stays right-handed),
+    and the patches' faces name the same vertices."""
+    def vertices(c):
+        t = text(c, 'system', 'blockMeshDict')
+        block = t[t.index('vertices'):t.index(');', t.index('vertices'))]
+        return re.findall(r'\(([^()]*)\)', block)
+    before = vertices(bed1)
+    ms.mirrored_mesh(bed1)
+    after = vertices(bed1)
+    turn = {'0': '$width', '$width': '0', '$depth': '0'}
+    for b, a in zip(before, after):
+        x, y, z = b.split()
+        assert a.split() == [turn[x], y, '$depth' if z == '0' else turn[z]]
+    with pytest.raises(SystemExit) as e:
+        ms.mirrored_mesh(bed1)                   # already turned
+    assert 'blockMeshDict' in str(e.value)
+
+
+EDITED = ('constant/cloudProperties', '0.orig/U.air', 'system/caseSettings',
+          'system/blockMeshDict')
 
 
 def unchanged(candidates, tutorial, tmp_path):

@@ -41,6 +41,9 @@ CANDIDATES = {
     'pSolid100': lambda case: ms.solid_stress(case, pSolid=100),
     'beta3': lambda case: ms.solid_stress(case, beta=3),
     'WenYu2.65': ms.drag_exponent,
+    'mirroredMesh': ms.mirrored_mesh,
+    'cellGasVelocity': ms.cell_gas_velocity,
+    'evenDualSolids': ms.even_dual_solids,
 }
 
 SUMMARY = ['case', 'candidate', 'grid', 'n_p', 'method', 'window_s',
@@ -58,7 +61,15 @@ SUMMARY = ['case', 'candidate', 'grid', 'n_p', 'method', 'window_s',
            # the tracking's pairs: snapshot intervals a pair spans, the
            # slowest rise counted (kept before the stride existed: 1, a
            # cell per snapshot interval)
-           'pair_stride', 'rise_threshold_m_s']
+           'pair_stride', 'rise_threshold_m_s',
+           # each wall apart (the outer quarter of the width on each side):
+           # v_p and eps_s at 0.3 and 0.5 m
+           'left_vp_03', 'left_vp_03_err', 'right_vp_03', 'right_vp_03_err',
+           'left_eps_03', 'left_eps_03_err', 'right_eps_03',
+           'right_eps_03_err',
+           'left_vp_05', 'left_vp_05_err', 'right_vp_05', 'right_vp_05_err',
+           'left_eps_05', 'left_eps_05_err', 'right_eps_05',
+           'right_eps_05_err']
 
 
 def height_tag(h):
@@ -193,6 +204,13 @@ class Case:
                         'wall_vp_' + tag: ca['wall_vp'],
                         'wall_vp_%s_err' % tag: ca['wall_vp_error'],
                         'core_annulus_' + tag: ca['pattern']})
+            for field, err, name in (('vp', 'vp_error', 'vp'),
+                                     ('eps', 'eps_error', 'eps')):
+                lv, le, rv, re_ = rm.wall_sides(lat[field], lat[err])
+                out.update({'left_%s_%s' % (name, tag): lv,
+                            'left_%s_%s_err' % (name, tag): le,
+                            'right_%s_%s' % (name, tag): rv,
+                            'right_%s_%s_err' % (name, tag): re_})
         cpu, simulated = cumulative_over_parts(self.case, 'timeInfo',
                                                'cpuTime')
         out['cpu_s_per_sim_s'] = cpu/simulated if simulated > 0 else None

@@ -69,6 +69,36 @@ void Foam::dualDeposition::calculate()
             shares_[celli][k] = vols[k]/volumeDual[pts[k]];
         }
     }
+
+    // The even shares: each cell's volume split equally among its points,
+    // so that no diagonal of a face triangulation weighs its two points
+    // more (the tetrahedra's volumes do: see the header)
+    scalarField evenDual(mesh.nPoints(), Zero);
+    forAll(cellPoints_, celli)
+    {
+        const scalar w = mesh.V()[celli]/cellPoints_[celli].size();
+        for (const label pointi : cellPoints_[celli])
+        {
+            evenDual[pointi] += w;
+        }
+    }
+    mesh.globalData().syncPointData
+    (
+        evenDual,
+        plusEqOp<scalar>(),
+        mapDistribute::transform()
+    );
+    evenShares_.setSize(mesh.nCells());
+    forAll(cellPoints_, celli)
+    {
+        const labelList& cp = cellPoints_[celli];
+        const scalar w = mesh.V()[celli]/cp.size();
+        evenShares_[celli].setSize(cp.size());
+        forAll(cp, k)
+        {
+            evenShares_[celli][k] = w/evenDual[cp[k]];
+        }
+    }
 }
 
 
@@ -83,9 +113,11 @@ Foam::dualDeposition::dualDeposition(const fvMesh& mesh)
 Foam::tmp<Foam::scalarField> Foam::dualDeposition::fraction
 (
     const scalarField& cellVolume,
-    scalarField& pointVolume
+    scalarField& pointVolume,
+    const bool even
 ) const
 {
+    const List<scalarList>& shares = even ? evenShares_ : shares_;
     mesh_.globalData().syncPointData
     (
         pointVolume,
@@ -98,7 +130,7 @@ Foam::tmp<Foam::scalarField> Foam::dualDeposition::fraction
     forAll(frac, celli)
     {
         const labelList& pts = cellPoints_[celli];
-        const scalarList& s = shares_[celli];
+        const scalarList& s = shares[celli];
         forAll(pts, k)
         {
             frac[celli] += s[k]*pointVolume[pts[k]];

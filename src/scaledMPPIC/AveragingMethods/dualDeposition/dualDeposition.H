@@ -44,6 +44,15 @@ Description
     the point volumes are summed over the processors before they are passed
     on.
 
+    The even shares (evenDual): s_ck = (V_c/n_c) / sum_c' (V_c'/n_c'), each
+    cell's volume split equally among its n_c points. The tetrahedra's
+    volumes weigh the two points of each face triangle's diagonal twice: on
+    a hex mesh from blockMesh every front and back face has the same
+    diagonal, so each cell takes more from the two points of that diagonal
+    than from the other two, a skew that turns with the mesh. The even
+    shares weigh no diagonal twice; the deposition onto the points is the
+    same.
+
 SourceFiles
     dualDeposition.C
     dualDepositionTemplates.C
@@ -73,6 +82,9 @@ class dualDeposition
 
         //- For each cell, its share of each of those points' dual volume
         List<scalarList> shares_;
+
+        //- The same with each cell's volume split equally among its points
+        List<scalarList> evenShares_;
 
 
     // Private Member Functions
@@ -114,12 +126,18 @@ public:
         tmp<scalarField> fraction
         (
             const scalarField& cellVolume,
-            scalarField& pointVolume
+            scalarField& pointVolume,
+            const bool even = false
         ) const;
 
-        //- The solids volume fraction of the parcels of a cloud
+        //- The solids volume fraction of the parcels of a cloud (with the
+        //  even shares if even)
         template<class CloudType>
-        tmp<volScalarField> solidsFraction(const CloudType& cloud) const;
+        tmp<volScalarField> solidsFraction
+        (
+            const CloudType& cloud,
+            const bool even = false
+        ) const;
 
         virtual bool movePoints();
 };

@@ -19,7 +19,11 @@ License
 
 template<class CloudType>
 Foam::tmp<Foam::volScalarField>
-Foam::dualDeposition::solidsFraction(const CloudType& cloud) const
+Foam::dualDeposition::solidsFraction
+(
+    const CloudType& cloud,
+    const bool even
+) const
 {
     scalarField cellVolume(mesh_.nCells(), Zero);
     scalarField pointVolume(mesh_.nPoints(), Zero);
@@ -54,7 +58,8 @@ Foam::dualDeposition::solidsFraction(const CloudType& cloud) const
             extrapolatedCalculatedFvPatchScalarField::typeName
         )
     );
-    ttheta.ref().primitiveFieldRef() = fraction(cellVolume, pointVolume);
+    ttheta.ref().primitiveFieldRef() =
+        fraction(cellVolume, pointVolume, even);
     ttheta.ref().correctBoundaryConditions();
     return ttheta;
 }

@@ -47,6 +47,7 @@ Description
 
 #include "CellSolidsFraction.H"
 #include "DualSolidsFraction.H"
+#include "EvenDualSolidsFraction.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -58,6 +59,7 @@ makeScalingModelType(PowerScaling, basicScaledMPPICCloud);
 makeSolidsFractionModel(basicScaledMPPICCloud);
 makeSolidsFractionModelType(CellSolidsFraction, basicScaledMPPICCloud);
 makeSolidsFractionModelType(DualSolidsFraction, basicScaledMPPICCloud);
+makeSolidsFractionModelType(EvenDualSolidsFraction, basicScaledMPPICCloud);
 
 // Into OpenFOAM's force table of the kinematic cloud (a name of our own)
 makeParticleForceModelType(EMMSBubblingDragForce, basicScaledMPPICCloud);
