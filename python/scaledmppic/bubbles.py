@@ -30,8 +30,9 @@
 # 0.35-0.47), and with snapshots 0.02 s apart on 6.7 mm cells a cell per
 # interval (0.33 m/s) is faster than bed 2's bubbles (0.20-0.27 m/s): a
 # stride of 1 called 4 of 5 bubbling runs "not bubbling". Every snapshot
-# starts a pair (k with k + stride), so no snapshot is left out. The figures: bubbles per snapshot, their equivalent
-# diameters sqrt(4 A / pi), the rise velocities of the tracked pairs, and
+# starts a pair (k with k + stride), so no snapshot is left out. The
+# figures: bubbles per snapshot, their equivalent diameters sqrt(4 A /
+# pi), the rise velocities of the tracked pairs, and
 # the lateral distribution of the rising bubbles (the share in the central
 # half of the width against the two outer quarters), and the rising
 # bubbles per second (each chain of rising steps counted once).

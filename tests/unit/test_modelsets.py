@@ -180,6 +180,36 @@ def test_the_mirrored_mesh_is_the_same_block_turned_about_the_vertical(bed1):
     assert 'blockMeshDict' in str(e.value)
 
 
+def test_alternating_columns_turn_every_second_block(bed1):
+    """One block a column (28 on the quick grid), its first vertex at the
+    column's left front for even columns and at its right back for odd
+    ones (turned half a turn about the vertical), the patches' faces one
+    per block (two for frontAndBack, one wall at each side)."""
+    ms.alternating_columns(bed1)
+    t = text(bed1, 'system', 'blockMeshDict')
+    body = t[t.index('vertices'):]
+    verts = [tuple(float(c) for c in m.split()) for m in re.findall(
+        r'^\s*\(([-0-9.e]+ [-0-9.e]+ [-0-9.e]+)\)\s*$',
+        body[:body.index('blocks')], re.M)]
+    hexes = [[int(i) for i in m.split()] for m in re.findall(
+        r'hex \(([0-9 ]+)\) \(1 200 1\)', t)]
+    assert len(verts) == 4*29 and len(hexes) == 28
+    dx = 0.14/28
+    for i, hx in enumerate(hexes):
+        x0, _, z0 = verts[hx[0]]
+        want = (i*dx, 0) if i % 2 == 0 else ((i + 1)*dx, 0.002)
+        assert abs(x0 - want[0]) < 1e-12 and abs(z0 - want[1]) < 1e-12, i
+    def patch(name):
+        block = t[t.index(name):]
+        block = block[block.index('faces'):block.index(');')]
+        return re.findall(r'\(([0-9 ]+)\)', block)
+    assert [len(patch(n)) for n in ('inlet', 'outlet', 'walls',
+                                    'frontAndBack')] == [28, 28, 2, 56]
+    with pytest.raises(SystemExit) as e:
+        ms.alternating_columns(bed1)             # already changed
+    assert 'blockMeshDict' in str(e.value)
+
+
 EDITED = ('constant/cloudProperties', '0.orig/U.air', 'system/caseSettings',
           'system/blockMeshDict')
 

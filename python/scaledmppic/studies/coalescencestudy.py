@@ -44,6 +44,7 @@ CANDIDATES = {
     'mirroredMesh': ms.mirrored_mesh,
     'cellGasVelocity': ms.cell_gas_velocity,
     'evenDualSolids': ms.even_dual_solids,
+    'alternatingColumns': ms.alternating_columns,
 }
 
 SUMMARY = ['case', 'candidate', 'grid', 'n_p', 'method', 'window_s',
