@@ -256,6 +256,11 @@ def alternating_columns(case):
     whole mesh): a bias that follows the mesh's orientation points one way
     in one column and the other way in the next. For the grid of the
     caseSettings' top level (the quick variant's), which the blocks fix."""
+    path = os.path.join(case, 'system', 'blockMeshDict')
+    text = open(path).read()
+    if BLOCK_VERTICES not in text:
+        sys.exit('no single block of the tutorial in %s: not the tutorial '
+                 'case this change edits' % path)
     nx, ny = int(case_setting(case, 'nx')), int(case_setting(case, 'ny'))
     w, h, d = (case_setting(case, k) for k in ('width', 'height', 'depth'))
     x = [i*w/nx for i in range(nx + 1)]
@@ -285,12 +290,7 @@ def alternating_columns(case):
             faces['walls'].append(q(0, 3, 7, 4) if a == nx else q(1, 5, 6, 2))
     types = {'inlet': 'patch', 'outlet': 'patch', 'walls': 'wall',
              'frontAndBack': 'empty'}
-    path = os.path.join(case, 'system', 'blockMeshDict')
-    text = open(path).read()
-    start = text.find('vertices')
-    if start < 0 or BLOCK_VERTICES not in text:
-        sys.exit('no single block of the tutorial in %s: not the tutorial '
-                 'case this change edits' % path)
+    start = text.index('vertices')
     boundary = ''.join('    %s\n    {\n        type %s;\n        faces\n'
                        '        (\n            %s\n        );\n    }\n'
                        % (n, types[n], '\n            '.join(faces[n]))

@@ -257,6 +257,19 @@ def measure(case, t0, t1, heights, blocks=BLOCKS):
     return out
 
 
+def width_fractions(n):
+    """The fraction of the width at the centres of n equal columns in order
+    across it, (i + 1/2)/n."""
+    return (np.arange(n) + 0.5)/n
+
+
+def column_mean(values, err, sel):
+    """The mean of the selected columns' values and its error, the
+    columns' errors combined in quadrature."""
+    return (float(values[sel].mean()),
+            float(np.sqrt(np.sum(err[sel]**2))/sel.sum()))
+
+
 def core_annulus(vp, err):
     """Upward v_p in the core and downward in the outer columns, each
     beyond twice its block error: (verdict, core mean and error, wall mean
@@ -265,14 +278,10 @@ def core_annulus(vp, err):
     at their centres, (i + 1/2)/n: the core from 1/4 to 3/4 inclusive, the
     walls' columns outside it."""
     vp, err = np.asarray(vp), np.asarray(err)
-    f = (np.arange(len(vp)) + 0.5)/len(vp)
+    f = width_fractions(len(vp))
     core = (f >= 0.5 - CORE_SHARE/2) & (f <= 0.5 + CORE_SHARE/2)
     wall = (f < WALL_SHARE) | (f > 1 - WALL_SHARE)
-
-    def mean_err(sel):
-        return (float(vp[sel].mean()),
-                float(np.sqrt(np.sum(err[sel]**2))/sel.sum()))
-    (vc, ec), (vw, ew) = mean_err(core), mean_err(wall)
+    (vc, ec), (vw, ew) = column_mean(vp, err, core), column_mean(vp, err, wall)
     return dict(core_vp=vc, core_vp_error=ec, wall_vp=vw, wall_vp_error=ew,
                 core_up=vc > 2*ec, walls_down=vw < -2*ew,
                 pattern=bool(vc > 2*ec and vw < -2*ew))
@@ -285,9 +294,6 @@ def wall_sides(values, err):
     error, right, its error). A bed whose circulation follows the mesh and
     not the physics rises along one wall and falls along the other."""
     values, err = np.asarray(values), np.asarray(err)
-    f = (np.arange(len(values)) + 0.5)/len(values)
-    out = []
-    for sel in (f < WALL_SHARE, f > 1 - WALL_SHARE):
-        out += [float(values[sel].mean()),
-                float(np.sqrt(np.sum(err[sel]**2))/sel.sum())]
-    return tuple(out)
+    f = width_fractions(len(values))
+    return (column_mean(values, err, f < WALL_SHARE)
+            + column_mean(values, err, f > 1 - WALL_SHARE))

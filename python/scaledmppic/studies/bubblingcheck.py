@@ -144,14 +144,14 @@ def run(a):
     res = dict(case=os.path.basename(os.path.abspath(case)), from_s=t0,
                to_s=t_end)
     res.update(track_snapshots(snaps, dt, dy))
-    if res['pairing_limit_m_s'] < bubbles.typical_rise(dy):
+    rise = bubbles.typical_rise(dy)
+    if res['pairing_limit_m_s'] < rise:
         print('bubblingCheck: warning: snapshots %g s apart on %.3g m cells '
               'pair the smallest bubbles only up to %.3g m/s, slower than '
               'such a bubble rises (about %.3g m/s): rising bubbles are lost; '
               'write snapshots at most %.3g s apart'
-              % (dt, dy, res['pairing_limit_m_s'], bubbles.typical_rise(dy),
-                 dt*res['pairing_limit_m_s']/bubbles.typical_rise(dy)),
-              file=sys.stderr)
+              % (dt, dy, res['pairing_limit_m_s'], rise,
+                 dt*res['pairing_limit_m_s']/rise), file=sys.stderr)
     heights = [(bubbles.surface_row(g) + 1)*dy for g in snaps]
     res['mean_bed_height_m'] = float(np.mean(heights))
     res['coalescence'] = coalescence.measure(snaps, cell=float(dy))

@@ -222,11 +222,10 @@ class Case:
         of what is measured); its CPU time is kept when the case has none.
         Says so and does nothing when the run or its folder is gone."""
         old = self.result()
-        if not old or old.get('outcome', 'ok') != 'ok' \
-                or not os.path.isdir(self.case):
+        finished = bool(old) and old.get('outcome', 'ok') == 'ok'
+        if not (finished and os.path.isdir(self.case)):
             print('coalescenceStudy: %s: %s, not measured again'
-                  % (self.name, 'no folder ' + self.case if old
-                     and old.get('outcome', 'ok') == 'ok'
+                  % (self.name, 'no folder ' + self.case if finished
                      else 'no finished run'), flush=True)
             return False
         res = self.measure()
