@@ -200,3 +200,50 @@ def test_allrun_works_from_sh_without_the_environment(bed):
     for option in set(re.findall(r'\[(-\w+)', usage)) - {'-full'}:
         assert option in texts, option
         assert 'default' in texts[option], texts[option]
+
+
+def cell_centres(case):
+    return np.array(sorted(map(tuple, np.round(
+        fc.read_internal(os.path.join(case, '0', 'C')), 12))))
+
+
+def patch_sizes(case):
+    text = open(os.path.join(case, 'constant', 'polyMesh', 'boundary')).read()
+    return dict(re.findall(r'(\w+)\s*\{[^}]*?nFaces\s+(\d+);', text))
+
+
+@pytest.mark.quick
+def test_alternating_columns_are_the_same_cells_and_patches(tmp_path):
+    """meshBlocks alternatingColumns: Allrun writes one block per column
+    for the variant's grid (here 8 x 20) and meshes it; the cells and the
+    patches are the single block's, and the bed runs. A meshBlocks that is
+    neither is refused, naming the entry and what is allowed."""
+    grid = {'quick/nx': 8, 'quick/ny': 20}
+    single = allrun(tmp_path, 'bubblingBed1', '-endTime', '0.003',
+                    '-noPlots', name='single', settings=grid)
+    turned = allrun(tmp_path, 'bubblingBed1', '-endTime', '0.003',
+                    '-noPlots', name='turned',
+                    settings=dict(grid, meshBlocks='alternatingColumns'))
+    log = open(os.path.join(turned, 'log.Allrun')).read()
+    assert '8 x 20 cells (alternatingColumns mesh blocks)' in log
+    blocks = open(os.path.join(turned, 'system',
+                               'blockMeshDict.alternatingColumns')).read()
+    assert len(re.findall(r'hex \(', blocks)) == 8
+    assert patch_sizes(turned) == patch_sizes(single) == {
+        'inlet': '8', 'outlet': '8', 'walls': '40', 'frontAndBack': '320'}
+    a, b = cell_centres(single), cell_centres(turned)
+    assert a.shape == (160, 3) and np.abs(a - b).max() < 1e-12
+    # the order differs: a block a column numbers the cells column by column
+    assert not np.allclose(fc.read_internal(os.path.join(single, '0', 'C')),
+                           fc.read_internal(os.path.join(turned, '0', 'C')))
+    assert abs(float(fc.latest_time(turned)) - 0.003) < 1e-9
+    bad = str(tmp_path/'bad')
+    shutil.copytree(os.path.join(fc.TUTORIALS, 'bubblingBed1'), bad)
+    fc.foam_set(bad, 'system/caseSettings', 'meshBlocks', 'checkerboard')
+    p = subprocess.run(['./Allrun', '-endTime', '0.003'], cwd=bad,
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       universal_newlines=True, timeout=120)
+    assert p.returncode != 0
+    assert ('system/caseSettings: meshBlocks checkerboard: allowed single '
+            '(system/blockMeshDict) or alternatingColumns') in p.stdout
+    assert not os.path.exists(os.path.join(bad, 'constant', 'polyMesh'))

@@ -10,6 +10,7 @@ import shutil
 import subprocess
 
 from . import ROOT
+from . import columnmesh
 from .foamio import time_dirs
 
 TUTORIALS = os.path.join(ROOT, 'tutorials')
@@ -99,9 +100,27 @@ def make_bed(dest, tutorial='bubblingBed1', nx=14, ny=40, height=0.4,
         foam_set(dest, 'constant/cloudProperties', k, v)
     foam_set(dest, 'system/packedBedDict', 'bedHeight', bed_height)
     foam_set(dest, 'system/packedBedDict', 'alphaS', alpha_s)
-    run(['blockMesh'], cwd=dest, log='log.blockMesh')
+    block_mesh(dest)
     run(['packedBed'], cwd=dest, log='log.packedBed')
     return dest
+
+
+def block_mesh(case):
+    """Mesh the case as its Allrun does: blockMesh on system/blockMeshDict,
+    or with caseSettings' meshBlocks alternatingColumns on the blocks
+    scaledmppic.columnmesh writes for its grid."""
+    settings = os.path.join(case, 'system', 'caseSettings')
+    text = open(settings).read() if os.path.exists(settings) else ''
+    m = re.search(r'^meshBlocks\s+(\w+)\s*;', text, re.M)
+    if m and m.group(1) == 'alternatingColumns':
+        run(['blockMesh', '-dict', os.path.relpath(columnmesh.write(case),
+                                                   case)],
+            cwd=case, log='log.blockMesh')
+    elif m and m.group(1) != 'single':
+        raise RunError('%s: meshBlocks %s: allowed single or '
+                       'alternatingColumns' % (settings, m.group(1)))
+    else:
+        run(['blockMesh'], cwd=case, log='log.blockMesh')
 
 
 

@@ -254,51 +254,11 @@ def alternating_columns(case):
     """The tutorial's mesh as one block per column of cells, every second
     block turned half a turn about the vertical (as mirroredMesh turns the
     whole mesh): a bias that follows the mesh's orientation points one way
-    in one column and the other way in the next. For the grid of the
-    caseSettings' top level (the quick variant's), which the blocks fix."""
-    path = os.path.join(case, 'system', 'blockMeshDict')
-    text = open(path).read()
-    if BLOCK_VERTICES not in text:
-        sys.exit('no single block of the tutorial in %s: not the tutorial '
-                 'case this change edits' % path)
-    nx, ny = int(case_setting(case, 'nx')), int(case_setting(case, 'ny'))
-    w, h, d = (case_setting(case, k) for k in ('width', 'height', 'depth'))
-    x = [i*w/nx for i in range(nx + 1)]
-    # four vertices at each x_i: vertex 4i + top + 2 back is (x_i, top h,
-    # back d), top and back 0 or 1
-    v = lambda i, top, back: 4*i + top + 2*back
-    verts = ['    (%.12g %.12g %.12g)' % (x[i], top*h, back*d)
-             for i in range(nx + 1) for back in (0, 1) for top in (0, 1)]
-    blocks, faces = [], {'inlet': [], 'outlet': [], 'walls': [],
-                         'frontAndBack': []}
-    for i in range(nx):
-        a, b = (i, i + 1) if i % 2 == 0 else (i + 1, i)
-        f, k = (0, 1) if i % 2 == 0 else (1, 0)      # front, back of the turn
-        hexv = [v(a, 0, f), v(b, 0, f), v(b, 1, f), v(a, 1, f),
-                v(a, 0, k), v(b, 0, k), v(b, 1, k), v(a, 1, k)]
-        blocks.append('    hex (%s) (1 %d 1) simpleGrading (1 1 1)'
-                      % (' '.join(map(str, hexv)), ny))
-        q = lambda *n: '(%s)' % ' '.join(str(hexv[m]) for m in n)
-        faces['inlet'].append(q(0, 4, 5, 1))
-        faces['outlet'].append(q(3, 2, 6, 7))
-        faces['frontAndBack'] += [q(0, 1, 2, 3), q(4, 7, 6, 5)]
-        # the walls: the block's local face (0 3 7 4) lies on x_a, (1 5 6 2)
-        # on x_b
-        if i == 0:
-            faces['walls'].append(q(0, 3, 7, 4) if a == 0 else q(1, 5, 6, 2))
-        if i == nx - 1:
-            faces['walls'].append(q(0, 3, 7, 4) if a == nx else q(1, 5, 6, 2))
-    types = {'inlet': 'patch', 'outlet': 'patch', 'walls': 'wall',
-             'frontAndBack': 'empty'}
-    start = text.index('vertices')
-    boundary = ''.join('    %s\n    {\n        type %s;\n        faces\n'
-                       '        (\n            %s\n        );\n    }\n'
-                       % (n, types[n], '\n            '.join(faces[n]))
-                       for n in ('inlet', 'outlet', 'walls', 'frontAndBack'))
-    open(path, 'w').write(
-        text[:start]
-        + 'vertices\n(\n%s\n);\n\nblocks\n(\n%s\n);\n\nboundary\n(\n%s);\n'
-        % ('\n'.join(verts), '\n'.join(blocks), boundary))
+    in one column and the other way in the next. caseSettings' meshBlocks
+    alternatingColumns: Allrun writes the blocks for the variant's grid
+    (scaledmppic.columnmesh)."""
+    replace_once(os.path.join(case, 'system', 'caseSettings'),
+                 'meshBlocks      single;', 'meshBlocks      alternatingColumns;')
 
 
 def cell_gas_velocity(case):

@@ -192,3 +192,27 @@ def test_each_wall_apart():
                                     [0.3, 0.4, 9, 9, 9, 9, 0.6, 0.8])
     assert (lv, rv) == (2.0, -3.0)
     assert abs(le - 0.25) < 1e-12 and abs(re_ - 0.5) < 1e-12
+
+
+def test_joined_candidates_are_checked_and_make_their_changes_in_order(
+        tmp_path, monkeypatch):
+    """alternatingColumns+isotropy is one run with both changes, in that
+    order; an unknown part, the tutorial joined to a change, or a change
+    named twice is refused, naming what is allowed."""
+    assert cs.candidate('alternatingColumns+isotropy') == \
+        'alternatingColumns+isotropy'
+    for bad, said in (('alternatingColumns+foo', "'foo'"),
+                      ('tutorial+isotropy', 'tutorial'),
+                      ('isotropy+isotropy', 'twice')):
+        with pytest.raises(argparse.ArgumentTypeError, match=said):
+            cs.candidate(bad)
+    made = []
+    monkeypatch.setitem(cs.CANDIDATES, 'alternatingColumns',
+                        lambda case: made.append(('columns', case)))
+    monkeypatch.setitem(cs.CANDIDATES, 'isotropy',
+                        lambda case: made.append(('isotropy', case)))
+    cs.apply_candidate('isotropy+alternatingColumns', 'c')
+    assert made == [('isotropy', 'c'), ('columns', 'c')]
+    a = options(tmp_path)
+    assert cs.Case(a, 'alternatingColumns+isotropy', 2).name == \
+        'bed1-quick-similarity-np1000-alternatingColumns+isotropy-seed2'

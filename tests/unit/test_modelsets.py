@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 from scaledmppic import ROOT
+from scaledmppic import columnmesh
 from scaledmppic import modelsets as ms
 from scaledmppic.studies import coalescencestudy, lateralseeding
 
@@ -186,7 +187,9 @@ def test_alternating_columns_turn_every_second_block(bed1):
     ones (turned half a turn about the vertical), the patches' faces one
     per block (two for frontAndBack, one wall at each side)."""
     ms.alternating_columns(bed1)
-    t = text(bed1, 'system', 'blockMeshDict')
+    assert "meshBlocks      alternatingColumns;" in text(bed1, 'system',
+                                                         'caseSettings')
+    t = open(columnmesh.write(bed1)).read()
     body = t[t.index('vertices'):]
     verts = [tuple(float(c) for c in m.split()) for m in re.findall(
         r'^\s*\(([-0-9.e]+ [-0-9.e]+ [-0-9.e]+)\)\s*$',
@@ -200,14 +203,26 @@ def test_alternating_columns_turn_every_second_block(bed1):
         want = (i*dx, 0) if i % 2 == 0 else ((i + 1)*dx, 0.002)
         assert abs(x0 - want[0]) < 1e-12 and abs(z0 - want[1]) < 1e-12, i
     def patch(name):
-        block = t[t.index(name):]
+        block = body[body.index(name):]
         block = block[block.index('faces'):block.index(');')]
         return re.findall(r'\(([0-9 ]+)\)', block)
     assert [len(patch(n)) for n in ('inlet', 'outlet', 'walls',
                                     'frontAndBack')] == [28, 28, 2, 56]
     with pytest.raises(SystemExit) as e:
         ms.alternating_columns(bed1)             # already changed
-    assert 'blockMeshDict' in str(e.value)
+    assert 'caseSettings' in str(e.value)
+
+
+def test_alternating_columns_follow_the_grid_and_refuse_one_column(bed1):
+    """The blocks are written for whatever grid caseSettings holds (the
+    full variant's 70 columns too); one column cannot alternate."""
+    settings = os.path.join(bed1, 'system', 'caseSettings')
+    ms.replace_once(settings, 'nx              28;', 'nx              70;')
+    t = open(columnmesh.write(bed1)).read()
+    assert len(re.findall(r'hex \(', t)) == 70
+    ms.replace_once(settings, 'nx              70;', 'nx              1;')
+    with pytest.raises(ValueError, match='nx 1'):
+        columnmesh.write(bed1)
 
 
 EDITED = ('constant/cloudProperties', '0.orig/U.air', 'system/caseSettings',

@@ -3,6 +3,7 @@
 # (its header lists the options and what it writes).
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
+import argparse
 import csv
 import json
 import os
@@ -46,6 +47,36 @@ CANDIDATES = {
     'evenDualSolids': ms.even_dual_solids,
     'alternatingColumns': ms.alternating_columns,
 }
+
+
+
+def candidate(name):
+    """-candidates' type: one candidate, or several joined by '+' (e.g.
+    alternatingColumns+isotropy: the changes one after the other, in that
+    order). The tutorial itself joins nothing."""
+    parts = name.split('+')
+    unknown = [p for p in parts if p not in CANDIDATES]
+    if unknown:
+        raise argparse.ArgumentTypeError(
+            'unknown candidate %s in %r: allowed %s, or several of them '
+            'joined by +' % (', '.join(map(repr, unknown)), name,
+                             ', '.join(CANDIDATES)))
+    if len(parts) > 1 and 'tutorial' in parts:
+        raise argparse.ArgumentTypeError(
+            '%r: the tutorial is what the changes change; join only changes'
+            % name)
+    if len(set(parts)) < len(parts):
+        raise argparse.ArgumentTypeError('%r names a change twice' % name)
+    return name
+
+
+def apply_candidate(name, case):
+    """The changes of a candidate (one, or several joined by '+') on a copy
+    of the tutorial, in order."""
+    for part in name.split('+'):
+        if CANDIDATES[part]:
+            CANDIDATES[part](case)
+
 
 SUMMARY = ['case', 'candidate', 'grid', 'n_p', 'method', 'window_s',
            'bubble_d_by_band', 'central_share', 'core_vp_03', 'core_vp_03_err',
@@ -124,8 +155,7 @@ class Case:
     def change(self, case):
         """The candidate's change, the seed, and the averages (fieldAverage)
         from -statsFrom: the blocks of runmeasures count from there."""
-        if CANDIDATES[self.candidate]:
-            CANDIDATES[self.candidate](case)
+        apply_candidate(self.candidate, case)
         ms.packed_bed_seed(case, self.seed)
         fc.foam_set(case, 'system/caseSettings',
                     '%s/statsStart' % self.a.variant, self.a.statsFrom)
