@@ -49,3 +49,20 @@ def test_a_bad_model_or_exponent_is_refused(models):
     with pytest.raises(UsageError) as e:
         runsweep.run(options(models))
     assert 'power:M' in str(e.value)
+
+
+def test_a_reference_case_copy_has_raw_runs_of_its_own(tmp_path):
+    """A -case copy of a reference bed on the tutorial's grid has the
+    tutorial's run folders (reference-quick-21x50/similarity-np64-seed1):
+    its raw runs go to runs/case-<the copy's name>, so that a finished run
+    of the tutorial or of another copy is never taken for its own."""
+    case = tmp_path/'referenceBed-turned'
+    (case/'system').mkdir(parents=True)
+    (case/'system'/'caseSettings').write_text('')
+    a = options(['linear'])          # refused after the folders are set
+    a.case, a.runs = str(case) + '/', str(tmp_path/'runs')
+    with pytest.raises(UsageError):
+        runsweep.run(a)
+    assert a.runs == str(tmp_path/'runs'/'case-referenceBed-turned')
+    assert runsweep.case_runs('/r', '/x/referenceBed') != \
+        runsweep.case_runs('/r', '/y/referenceBed-mirrored')

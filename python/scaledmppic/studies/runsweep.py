@@ -59,6 +59,12 @@ def variant_setting(bed, variant, key):
     return float(out.split()[0])
 
 
+def case_runs(runs, case):
+    """Where the raw runs of a -case copy go: runs/case-<its folder's
+    name>."""
+    return os.path.join(runs, 'case-' + os.path.basename(os.path.normpath(case)))
+
+
 def reference_runs(a, variant):
     """The reference study's runs: n_p 1 once (the classic method's
     folder; at k = 1 both methods are the same model), every other n_p for
@@ -110,6 +116,11 @@ def run(a):
     if a.case and not os.path.isfile(os.path.join(a.case, 'system',
                                                    'caseSettings')):
         raise UsageError('-case %s: not a bed case (no system/caseSettings)' % a.case)
+    if a.case and a.bed in REFERENCE_BEDS:
+        # a changed bed on the tutorial's grid has the tutorial's run
+        # folders: its raw runs go to a folder named by the case, so that
+        # neither is ever taken for the other
+        a.runs = case_runs(a.runs, a.case)
     if a.case and a.bed not in REFERENCE_BEDS:
         # a changed bed: its results must not mix with the tutorial's
         if a.bed == 'both':
