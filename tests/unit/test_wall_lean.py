@@ -70,3 +70,23 @@ def test_the_command_writes_its_tables(tmp_path):
     with pytest.raises(SystemExit, match='no kept result'):
         wl.run(argparse.Namespace(of=[str(tmp_path/'empty')],
                                   out=str(tmp_path/'out')))
+
+
+def test_against_n_p_1_as_measured_and_without_the_lean(tmp_path):
+    """A run that is n_p 1's profile plus a lean differs from it as
+    measured and not at all once both are made symmetric; a report without
+    n_p 1 has no such table."""
+    rep = report(tmp_path, [-0.015, -0.015], n_p=64)
+    assert wl.against_np1(rep) == []
+    d = tmp_path/'rep'/'runs'/'reference-quick-20x50'/'none-np1-seed1'
+    os.makedirs(d)
+    json.dump(dict(model='none', n_p=1, seed=1, outcome='ok',
+                   lateral=[profile(0.0)]), open(d/'result.json', 'w'))
+    (row,) = wl.against_np1(rep)
+    assert (row['model'], row['n_p'], row['seeds']) == ('similarity', 64, 2)
+    ramp = (X - 0.5)/0.75
+    assert row['vp_error'] == pytest.approx(0.015*np.sqrt(np.mean(ramp**2)))
+    assert row['vp_error_symmetric'] < 1e-12
+    assert row['vp_correlation_symmetric'] == pytest.approx(1.0)
+    assert row['vp_correlation'] < 1.0
+    assert wl.symmetric([1.0, 2.0, 5.0]).tolist() == [3.0, 2.0, 3.0]

@@ -15,7 +15,10 @@
 # runmeasures.wall_sides takes), in eps_s and v_p, their errors (the
 # profiles' block errors, combined in quadrature); for each group of seeds
 # (report, method, n_p, height) the seeds' mean lean and how many seeds
-# lean its way beyond twice their error.
+# lean its way beyond twice their error. Where a report has n_p 1 (the
+# reference studies): each group's seed-mean lateral profiles against n_p
+# 1's, as measured and with both made symmetric about the centre plane, so
+# that what the lean does to the comparison shows.
 # numpy; matplotlib for the picture. License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
 import csv
@@ -56,15 +59,22 @@ def same_way(values, errors):
                    if np.sign(v) == sign and abs(v) > 2*e))
 
 
+def kept(report):
+    """A report folder's finished kept results with lateral profiles."""
+    out = []
+    for path in sorted(glob.glob(os.path.join(report, 'runs', '*', '*',
+                                              'result.json'))):
+        r = json.load(open(path))
+        if r.get('outcome') == 'ok' and r.get('lateral'):
+            out.append(r)
+    return out
+
+
 def read(report):
     """The per-run rows of a report folder's kept results."""
     rows = []
     name = os.path.basename(os.path.normpath(report))
-    for path in sorted(glob.glob(os.path.join(report, 'runs', '*', '*',
-                                              'result.json'))):
-        r = json.load(open(path))
-        if r.get('outcome') != 'ok':
-            continue
+    for r in kept(report):
         for lean in run_leans(r):
             rows.append(dict(report=name, model=r['model'], n_p=r['n_p'],
                              delta_t=r.get('delta_t') or 'adaptive',
@@ -99,6 +109,60 @@ def groups(rows):
                         d_vp=float(np.mean([r['d_vp'] for r in g])),
                         vp_same_way=vp,
                         one_way=bool(n >= 2 and (eps == n or vp == n))))
+    return out
+
+
+AGAINST_COLUMNS = ['report', 'model', 'n_p', 'delta_t', 'seeds',
+                   'vp_error', 'vp_error_symmetric', 'vp_correlation',
+                   'vp_correlation_symmetric', 'eps_error',
+                   'eps_error_symmetric']
+
+
+def symmetric(profile):
+    """The part of a profile that is the same at both walls, (f(x) +
+    f(width - x))/2: what is left without a lean to one side."""
+    p = np.asarray(profile, dtype=float)
+    return (p + p[::-1])/2
+
+
+def against_np1(report):
+    """Does the lean matter to a comparison with n_p 1? For each group of
+    seeds (method, n_p, step) of a report that has n_p 1: the rms
+    difference and the correlation of the seeds' mean lateral profiles with
+    n_p 1's seeds' mean, averaged over the heights, as measured and with
+    both profiles symmetric (no lean in either)."""
+    results = kept(report)
+    name = os.path.basename(os.path.normpath(report))
+    by = {}
+    for r in results:
+        by.setdefault((r['model'], r['n_p'], r.get('delta_t') or 'adaptive'),
+                      []).append(r)
+    ref = [r for r in results if r['n_p'] == 1]
+    if not ref:
+        return []
+
+    def mean_profile(runs, i, key, sym):
+        m = np.mean([r['lateral'][i][key] for r in runs], axis=0)
+        return symmetric(m) if sym else m
+
+    heights = range(len(ref[0]['lateral']))
+    out = []
+    for (model, n_p, dt), runs in sorted(by.items(), key=lambda kv: (
+            kv[0][0], kv[0][1], str(kv[0][2]))):
+        if n_p == 1:
+            continue
+        row = dict(report=name, model=model, n_p=n_p, delta_t=dt,
+                   seeds=len(runs))
+        for key, q in (('vp', 'vp'), ('eps', 'eps')):
+            for sym, tail in ((False, ''), (True, '_symmetric')):
+                a = [mean_profile(runs, i, key, sym) for i in heights]
+                b = [mean_profile(ref, i, key, sym) for i in heights]
+                row['%s_error%s' % (q, tail)] = float(np.mean(
+                    [np.sqrt(np.mean((x - y)**2)) for x, y in zip(a, b)]))
+                if key == 'vp':
+                    row['vp_correlation' + tail] = float(np.mean(
+                        [np.corrcoef(x, y)[0, 1] for x, y in zip(a, b)]))
+        out.append(row)
     return out
 
 
@@ -173,7 +237,25 @@ def run(a):
                  r['seeds'],
                  r['d_eps'], r['eps_same_way'], 1e3*r['d_vp'],
                  r['vp_same_way'], 'yes' if r['one_way'] else ''))
+    against = [row for report in a.of for row in against_np1(report)]
+    written = [os.path.join(a.out, 'runs.csv'),
+               os.path.join(a.out, 'summary.csv')]
+    if against:
+        written.append(os.path.join(a.out, 'against-np1.csv'))
+        write_csv(written[-1], AGAINST_COLUMNS, against)
+        print('\nAgainst n_p 1 (seed-mean profiles, mean over the heights), '
+              'as measured / both made symmetric:')
+        print('%-28s %-10s %5s %9s %17s %15s %17s'
+              % ('report', 'method', 'n_p', 'step, s', 'v_p error, mm/s',
+                 'v_p correlation', 'eps_s error'))
+        for r in against:
+            print('%-28s %-10s %5d %9s %8.1f / %6.1f %+6.2f / %+6.2f '
+                  '%7.4f / %7.4f'
+                  % (r['report'], r['model'], r['n_p'], r['delta_t'],
+                     1e3*r['vp_error'], 1e3*r['vp_error_symmetric'],
+                     r['vp_correlation'], r['vp_correlation_symmetric'],
+                     r['eps_error'], r['eps_error_symmetric']))
     picture = plot(os.path.join(a.out, 'wall-lean.png'), rows)
-    print('wrote %s, %s%s' % (os.path.join(a.out, 'runs.csv'),
-                              os.path.join(a.out, 'summary.csv'),
-                              ', ' + picture if picture else ''))
+    if picture:
+        written.append(picture)
+    print('wrote %s' % ', '.join(written))
