@@ -37,7 +37,6 @@ def run(cmd, cwd, log=None, check=True, env=None, timeout=900):
     return p.returncode, p.stdout
 
 
-
 def foam_set(case, dict_path, entry, value):
     run(['foamDictionary', '-entry', entry, '-set', str(value), dict_path],
         cwd=case)
@@ -121,7 +120,6 @@ def block_mesh(case):
                        'alternatingColumns' % (settings, m.group(1)))
     else:
         run(['blockMesh'], cwd=case, log='log.blockMesh')
-
 
 
 def latest_time(case):

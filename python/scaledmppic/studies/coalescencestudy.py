@@ -49,7 +49,6 @@ CANDIDATES = {
 }
 
 
-
 def candidate(name):
     """-candidates' type: one candidate, or several joined by '+' (e.g.
     alternatingColumns+isotropy: the changes one after the other, in that
