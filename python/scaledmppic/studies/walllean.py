@@ -31,10 +31,11 @@ import numpy as np
 
 from .. import runmeasures as rm
 
-RUN_COLUMNS = ['report', 'model', 'n_p', 'delta_t', 'seed', 'height', 'd_eps', 'd_eps_err',
-               'd_vp', 'd_vp_err']
-GROUP_COLUMNS = ['report', 'model', 'n_p', 'delta_t', 'height', 'seeds', 'd_eps',
-                 'eps_same_way', 'd_vp', 'vp_same_way', 'one_way']
+RUN_COLUMNS = ['report', 'grid', 'model', 'n_p', 'delta_t', 'seed', 'height',
+               'd_eps', 'd_eps_err', 'd_vp', 'd_vp_err']
+GROUP_COLUMNS = ['report', 'grid', 'model', 'n_p', 'delta_t', 'height',
+                 'seeds', 'd_eps', 'eps_same_way', 'd_vp', 'vp_same_way',
+                 'one_way']
 
 
 def run_leans(result):
@@ -76,13 +77,14 @@ def read(report):
     name = os.path.basename(os.path.normpath(report))
     for r in kept(report):
         for lean in run_leans(r):
-            rows.append(dict(report=name, model=r['model'], n_p=r['n_p'],
+            rows.append(dict(report=name, grid=r.get('grid', ''),
+                             model=r['model'], n_p=r['n_p'],
                              delta_t=r.get('delta_t') or 'adaptive',
                              seed=r.get('seed', 1), **lean))
     return rows
 
 
-GROUP = ('report', 'model', 'n_p', 'delta_t', 'height')
+GROUP = ('report', 'grid', 'model', 'n_p', 'delta_t', 'height')
 
 
 def group_key(r):
@@ -90,12 +92,12 @@ def group_key(r):
 
 
 def groups(rows):
-    """One row per (report, model, n_p, step, height), in order of report,
-    method and n_p: the seeds' mean leans and how many seeds lean that way
+    """One row per (report, grid, model, n_p, step, height), in order of
+    report, grid, method and n_p: the seeds' mean leans and how many seeds lean that way
     beyond twice their error; one_way when every one of two or more seeds
     does, in v_p or in eps_s."""
     keys = sorted(set(map(group_key, rows)),
-                  key=lambda k: (k[0], k[1], k[2], str(k[3]), k[4]))
+                  key=lambda k: (k[0], k[1], k[2], k[3], str(k[4]), k[5]))
     out = []
     for k in keys:
         g = [r for r in rows if group_key(r) == k]
@@ -228,13 +230,13 @@ def run(a):
     g = groups(rows)
     write_csv(os.path.join(a.out, 'runs.csv'), RUN_COLUMNS, rows)
     write_csv(os.path.join(a.out, 'summary.csv'), GROUP_COLUMNS, g)
-    print('%-28s %-10s %5s %9s %6s %5s %8s %4s %9s %4s %s'
-          % ('report', 'method', 'n_p', 'step, s', 'h, m', 'seeds', 'd eps_s',
-             'same', 'd v_p mm/s', 'same', 'one way'))
+    print('%-22s %-7s %-10s %5s %9s %6s %5s %8s %4s %9s %4s %s'
+          % ('report', 'grid', 'method', 'n_p', 'step, s', 'h, m', 'seeds',
+             'd eps_s', 'same', 'd v_p mm/s', 'same', 'one way'))
     for r in g:
-        print('%-28s %-10s %5d %9s %6g %5d %+8.4f %4d %+9.2f %4d %s'
-              % (r['report'], r['model'], r['n_p'], r['delta_t'], r['height'],
-                 r['seeds'],
+        print('%-22s %-7s %-10s %5d %9s %6g %5d %+8.4f %4d %+9.2f %4d %s'
+              % (r['report'], r['grid'], r['model'], r['n_p'], r['delta_t'],
+                 r['height'], r['seeds'],
                  r['d_eps'], r['eps_same_way'], 1e3*r['d_vp'],
                  r['vp_same_way'], 'yes' if r['one_way'] else ''))
     against = [row for report in a.of for row in against_np1(report)]
