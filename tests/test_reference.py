@@ -140,7 +140,9 @@ def test_reduced_reference_study_and_continue_elsewhere(tmp_path):
     report = open(os.path.join(out, 'report.md')).read()
     assert 'n_p 27 (k 3.0): axial error classic' in report
     # a completed run keeps its parcels at its last time only
-    raw = str(tmp_path/'runs'/'reference-quick-6x20'/'none-np1-seed1')
+    # (a -case copy's raw runs: in a folder named by the copy)
+    raw = str(tmp_path/'runs'/'case-smallBed'/'reference-quick-6x20'/
+              'none-np1-seed1')
     with_parcels = [t for t in fc.time_dirs(raw)
                     if os.path.isdir(os.path.join(raw, t, 'lagrangian'))]
     assert with_parcels == [fc.time_dirs(raw)[-1]], with_parcels
@@ -149,4 +151,5 @@ def test_reduced_reference_study_and_continue_elsewhere(tmp_path):
     _, log = fc.run(args + ['-runs', str(tmp_path/'elsewhere')],
                     cwd=str(tmp_path), log='log.continued', timeout=300)
     assert '6 done before, 0 to run' in log, log[-2000:]
-    assert not os.path.exists(str(tmp_path/'elsewhere'/'reference-quick-6x20'))
+    assert not os.path.exists(str(tmp_path/'elsewhere'/'case-smallBed'/
+                                  'reference-quick-6x20'))
