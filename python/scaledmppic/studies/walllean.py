@@ -22,14 +22,14 @@
 # numpy; matplotlib for the picture. License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
 import csv
-import glob
-import json
 import math
 import os
 
 import numpy as np
 
 from .. import runmeasures as rm
+from ..bedstats import rms
+from .reference import correlation, kept_results
 
 RUN_COLUMNS = ['report', 'grid', 'model', 'n_p', 'delta_t', 'seed', 'height',
                'd_eps', 'd_eps_err', 'd_vp', 'd_vp_err']
@@ -62,13 +62,8 @@ def same_way(values, errors):
 
 def kept(report):
     """A report folder's finished kept results with lateral profiles."""
-    out = []
-    for path in sorted(glob.glob(os.path.join(report, 'runs', '*', '*',
-                                              'result.json'))):
-        r = json.load(open(path))
-        if r.get('outcome') == 'ok' and r.get('lateral'):
-            out.append(r)
-    return out
+    return [r for r in kept_results(report)
+            if r.get('outcome') == 'ok' and r.get('lateral')]
 
 
 def read(report):
@@ -155,15 +150,16 @@ def against_np1(report):
             continue
         row = dict(report=name, model=model, n_p=n_p, delta_t=dt,
                    seeds=len(runs))
-        for key, q in (('vp', 'vp'), ('eps', 'eps')):
+        for key in ('vp', 'eps'):
             for sym, tail in ((False, ''), (True, '_symmetric')):
                 a = [mean_profile(runs, i, key, sym) for i in heights]
                 b = [mean_profile(ref, i, key, sym) for i in heights]
-                row['%s_error%s' % (q, tail)] = float(np.mean(
-                    [np.sqrt(np.mean((x - y)**2)) for x, y in zip(a, b)]))
-                if key == 'vp':
+                row['%s_error%s' % (key, tail)] = float(np.mean(
+                    [rms(x - y) for x, y in zip(a, b)]))
+                if key == 'vp':     # (nan where a profile is flat)
+                    c = [correlation(x, y) for x, y in zip(a, b)]
                     row['vp_correlation' + tail] = float(np.mean(
-                        [np.corrcoef(x, y)[0, 1] for x, y in zip(a, b)]))
+                        [np.nan if v is None else v for v in c]))
         out.append(row)
     return out
 
