@@ -8,6 +8,7 @@ import os
 import sys
 from .foamio import (read_internal, grid_indices, case_setting,
                     time_dirs)
+from .runmeasures import solids_flux_field
 
 def run(a):
     """bin/bedProfiles: what the command does with its options a."""
@@ -24,7 +25,8 @@ def run(a):
                  'statsStart?)' % last)
     eps = [1 - x for x in read_internal(mean, n)]
     alphas = read_internal(os.path.join(case, last, 'kinematicCloud:alphasMean'), n)
-    alphasU = read_internal(os.path.join(case, last, 'kinematicCloud:alphasUMean'), n)
+    alphasU = read_internal(os.path.join(case, last, solids_flux_field(case, last)
+                                         + 'Mean'), n)
     vp = [u[1]/s if s > 1e-6 else 0.0 for u, s in zip(alphasU, alphas)]
 
     nx, ny = int(case_setting(case, 'nx')), int(case_setting(case, 'ny'))

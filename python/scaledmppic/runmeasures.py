@@ -12,6 +12,11 @@
 # - The axial eps_s profile per block (1 - alpha.air, width averages).
 # - Lateral eps_s and v_p (sum n_p V_p U_p / sum n_p V_p, from the means of
 #   kinematicCloud:alphasU and :alphas) across the width at given heights.
+#   Where the run wrote it, the flux is kinematicCloud:alphasUDisplacement,
+#   the parcels' moves over the step (solidsFields): with the explicit
+#   packing model the end-of-step velocity carries the packing correction
+#   and its width mean is not zero (2-3 mm/s upward on bed 1 quick), the
+#   displacement flux's is. result.json names the field (solids_flux).
 # - The bed height (bedMonitor's, weighted by the step) and the inlet
 #   pressure (inletPressure): its rms about its mean and its dominant
 #   frequency (the peak of the mean periodogram of the blocks, Hann window).
@@ -176,6 +181,23 @@ def packing_limit(case):
     return float(m.group(1)) if m else 0.6
 
 
+# the solids flux fields of solidsFields, the preferred first: the parcels'
+# displacements, then (runs made before it was written) their velocity
+FLUX_FIELDS = ('alphasUDisplacement', 'alphasU')
+
+
+def solids_flux_field(case, t):
+    """The cloud's solids flux field whose time average the case wrote at
+    the time folder t (its name without Mean): the displacement flux, or
+    in a run made before that was written, the parcel-velocity flux."""
+    for name in FLUX_FIELDS:
+        field = CLOUD + ':' + name
+        if os.path.exists(os.path.join(case, t, field + 'Mean')):
+            return field
+    raise ValueError('%s: no time average of %s at %s' % (
+        case, ' or '.join(CLOUD + ':' + f for f in FLUX_FIELDS), t))
+
+
 def measure(case, t0, t1, heights, blocks=BLOCKS):
     """The reference study's figures of one completed run (a dict of
     lists and floats for result.json)."""
@@ -191,7 +213,9 @@ def measure(case, t0, t1, heights, blocks=BLOCKS):
 
     # lateral eps_s and v_p at each height, whole window and blocks
     alphas = block_means(case, CLOUD + ':alphas', bounds, t0, g.n)
-    flux = block_means(case, CLOUD + ':alphasU', bounds, t0, g.n)
+    flux_field = solids_flux_field(case, bounds[-1])
+    out['solids_flux'] = flux_field
+    flux = block_means(case, flux_field, bounds, t0, g.n)
     lateral = []
     for h in heights:
         cells = g.row(h)

@@ -100,7 +100,10 @@ SUMMARY = ['case', 'candidate', 'grid', 'n_p', 'method', 'window_s',
            'right_eps_03_err',
            'left_vp_05', 'left_vp_05_err', 'right_vp_05', 'right_vp_05_err',
            'left_eps_05', 'left_eps_05_err', 'right_eps_05',
-           'right_eps_05_err']
+           'right_eps_05_err',
+           # what the v_p columns are from: the parcels' displacements, or
+           # (runs made before solidsFields wrote those) their velocity
+           'vp_from']
 
 
 def height_tag(h):
@@ -225,6 +228,7 @@ class Case:
                    bed_height_error=m['bed_height_error'],
                    p_rms=m['pressure_rms']*rho,
                    p_rms_error=m['pressure_rms_error']*rho,
+                   solids_flux=m['solids_flux'],
                    bubbling_check=b)
         for lat in m['lateral']:
             tag = height_tag(lat['height'])
@@ -281,6 +285,11 @@ def joined(values, digits=4):
                     for v in values or [])
 
 
+# the summary's name of a result's solids flux field
+VP_FROM = {rm.CLOUD + ':alphasUDisplacement': 'displacement',
+           rm.CLOUD + ':alphasU': 'parcelVelocity'}
+
+
 def summary_row(r):
     row = {k: ('%.4g' % r[k] if isinstance(r.get(k), float) else r.get(k))
            for k in SUMMARY}
@@ -289,6 +298,7 @@ def summary_row(r):
     row['bubble_d_by_band'] = joined(r.get('bubble_d'))
     row['bubbles_by_band'] = joined(r.get('bubbles_by_band'))
     row['darton_by_band'] = joined(r.get('darton'))
+    row['vp_from'] = VP_FROM[r.get('solids_flux', rm.CLOUD + ':alphasU')]
     b = r.get('bubbling_check') or {}
     if b:
         stride = b.get('pair_stride', 1)

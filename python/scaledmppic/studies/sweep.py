@@ -619,14 +619,15 @@ def solids_above(case, tt, heights):
 def lateral_profiles(case, t0, t1):
     """eps_s and the solids' volume-weighted axial velocity v_p across the
     width at profileHeight over [t0, t1], from fieldAverage's means of
-    alpha.air, kinematicCloud:alphas and kinematicCloud:alphasU; noise from
-    the halves of the window."""
+    alpha.air, kinematicCloud:alphas and the solids flux
+    (runmeasures.solids_flux_field); noise from the halves of the window."""
     g = bedstats.AxialProfiles(case)
     order = g.row(case_setting(case, 'profileHeight'))
     means = bedstats.WindowMeans(case, t0, t1)
     eps = [1 - m[order] for m in means.halves('alpha.air', g.n)]
     s = [m[order] for m in means.halves('kinematicCloud:alphas', g.n)]
-    su = [m[order, 1] for m in means.halves('kinematicCloud:alphasU', g.n)]
+    flux = runmeasures.solids_flux_field(case, means.end)
+    su = [m[order, 1] for m in means.halves(flux, g.n)]
     vp = [f/np.maximum(a, 1e-12) for f, a in zip(su, s)]
     return dict(x=g.x.tolist(), lateral_eps=eps[0].tolist(),
                 lateral_eps_noise=bedstats.noise([eps[1]], [eps[2]]).tolist(),

@@ -60,6 +60,23 @@ void Foam::SolidsFields<CloudType>::makeFields()
             zeroGradientFvPatchVectorField::typeName
         )
     );
+    alphasUDisplacement_.reset
+    (
+        new volVectorField
+        (
+            IOobject
+            (
+                cloudName + ":alphasUDisplacement",
+                mesh.time().timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::AUTO_WRITE
+            ),
+            mesh,
+            dimensionedVector(dimVelocity, Zero),
+            zeroGradientFvPatchVectorField::typeName
+        )
+    );
 }
 
 
@@ -75,7 +92,9 @@ Foam::SolidsFields<CloudType>::SolidsFields
 :
     CloudFunctionObject<CloudType>(dict, owner, modelName, typeName),
     alphas_(nullptr),
-    alphasU_(nullptr)
+    alphasU_(nullptr),
+    alphasUDisplacement_(nullptr),
+    moved_()
 {}
 
 
@@ -84,11 +103,40 @@ Foam::SolidsFields<CloudType>::SolidsFields(const SolidsFields<CloudType>& sf)
 :
     CloudFunctionObject<CloudType>(sf),
     alphas_(nullptr),
-    alphasU_(nullptr)
+    alphasU_(nullptr),
+    alphasUDisplacement_(nullptr),
+    moved_()
 {}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::SolidsFields<CloudType>::preEvolve()
+{
+    moved_.setSize(this->owner().mesh().nCells());
+    moved_ = Zero;
+
+    CloudFunctionObject<CloudType>::preEvolve();
+}
+
+
+template<class CloudType>
+void Foam::SolidsFields<CloudType>::postMove
+(
+    typename CloudType::parcelType& p,
+    const scalar dt,
+    const point& position0,
+    bool& keepParticle
+)
+{
+    // Every track of the step (the linear one and the corrections) reports
+    // its part of the move here; a move is counted in the cell it ends in
+    moved_[p.cell()] += p.nParticle()*p.volume()*(p.position() - position0);
+
+    CloudFunctionObject<CloudType>::postMove(p, dt, position0, keepParticle);
+}
+
 
 template<class CloudType>
 void Foam::SolidsFields<CloudType>::postEvolve()
@@ -115,6 +163,17 @@ void Foam::SolidsFields<CloudType>::postEvolve()
     alphasU /= V;
     alphas_->correctBoundaryConditions();
     alphasU_->correctBoundaryConditions();
+
+    // moved_ is empty if the cloud did not evolve through preEvolve
+    vectorField& alphasUDisplacement =
+        alphasUDisplacement_->primitiveFieldRef();
+    alphasUDisplacement = Zero;
+    if (moved_.size() == V.size())
+    {
+        alphasUDisplacement =
+            moved_/(V*this->owner().mesh().time().deltaTValue());
+    }
+    alphasUDisplacement_->correctBoundaryConditions();
 
     CloudFunctionObject<CloudType>::postEvolve();
 }

@@ -21,11 +21,22 @@ Description
     for time averaging by the fieldAverage function object:
       - <cloud>:alphas   solids volume fraction of each cell,
                          sum(n_p V_p)/V_cell over the cell's parcels;
-      - <cloud>:alphasU  solids volume flux density, sum(n_p V_p U_p)/V_cell.
+      - <cloud>:alphasU  solids volume flux density, sum(n_p V_p U_p)/V_cell;
+      - <cloud>:alphasUDisplacement  the same from how far the parcels moved
+                         in the step, sum(n_p V_p dx_p)/(V_cell dt), the
+                         packing and damping corrections' moves included.
     The time-averaged particle velocity of the paper's profiles (the
     parcels' volume-weighted mean velocity) is then
     mean(alphasU)/mean(alphas): weighted by the solids present, so that
     instants without parcels in a cell do not count as zero velocity.
+
+    Why two fluxes: OpenFOAM's MPPIC parcel moves with the velocity it had at
+    the start of the step, then by a packing (and damping) correction UCorrect,
+    which is also added to its velocity. With the particle-stress force of
+    stressGradient there is no correction and the two fluxes agree; with
+    the explicit packing model the end-of-step velocity carries a correction
+    that the next step's correction move undoes, so only the displacement
+    flux conserves the solids (its mean across a closed bed's width is zero).
 
 Usage
     In constant/cloudProperties:
@@ -69,6 +80,12 @@ class SolidsFields
 
         //- Solids volume flux density
         autoPtr<volVectorField> alphasU_;
+
+        //- Solids volume flux density of the parcels' displacements
+        autoPtr<volVectorField> alphasUDisplacement_;
+
+        //- The step's displacements so far, n_p V_p dx_p summed by cell
+        vectorField moved_;
 
 
     // Private Member Functions
@@ -118,6 +135,18 @@ public:
 
 
     // Member Functions
+
+        //- Start the step's displacements at zero
+        virtual void preEvolve();
+
+        //- Add a parcel's move (every track of the step) to its cell
+        virtual void postMove
+        (
+            typename CloudType::parcelType& p,
+            const scalar dt,
+            const point& position0,
+            bool& keepParticle
+        );
 
         //- Update the fields from the parcels after the cloud moved
         virtual void postEvolve();
