@@ -216,3 +216,20 @@ def test_joined_candidates_are_checked_and_make_their_changes_in_order(
     a = options(tmp_path)
     assert cs.Case(a, 'alternatingColumns+isotropy', 2).name == \
         'bed1-quick-similarity-np1000-alternatingColumns+isotropy-seed2'
+
+
+def test_the_summary_says_what_v_p_is_from(tmp_path):
+    """A result measured from the displacement flux says so; one kept
+    before solidsFields wrote it was measured from the parcels' velocity."""
+    a = options(tmp_path, seeds=[1, 2])
+    kept(a.out, 'tutorial', 1000, [None, 0.02, 0.021, 0.022, 0.03])
+    kept(a.out, 'tutorial', 1000, [0.01, 0.02, 0.021, 0.022, 0.03], seed=2)
+    path = os.path.join(a.out, 'runs',
+                        'bed1-quick-similarity-np1000-tutorial-seed2',
+                        'result.json')
+    r = json.load(open(path))
+    r['solids_flux'] = 'kinematicCloud:alphasUDisplacement'
+    json.dump(r, open(path, 'w'))
+    cs.run(a)
+    rows = list(csv.DictReader(open(os.path.join(a.out, 'summary.csv'))))
+    assert [r['vp_from'] for r in rows] == ['parcelVelocity', 'displacement']

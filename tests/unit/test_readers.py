@@ -190,3 +190,20 @@ def test_a_fixed_step_that_does_not_divide_the_end_counts_complete():
     assert not sweep.reached_end(7.0 - 1.05e-3, 7.0, 1.05e-3)
     assert sweep.reached_end(7.0, 7.0, None)
     assert not sweep.reached_end(7.00035, 7.0, None)
+
+
+def test_the_solids_flux_is_the_displacements_where_written(tmp_path):
+    """runmeasures takes v_p from the displacement flux when the run wrote
+    its average, from the parcel-velocity flux of a run made before, and
+    names both when neither is there."""
+    from scaledmppic import runmeasures as rm
+    t = tmp_path / '5'
+    t.mkdir()
+    with pytest.raises(ValueError) as e:
+        rm.solids_flux_field(str(tmp_path), '5')
+    assert 'alphasUDisplacement or kinematicCloud:alphasU' in str(e.value)
+    (t / 'kinematicCloud:alphasUMean').write_text('')
+    assert rm.solids_flux_field(str(tmp_path), '5') == 'kinematicCloud:alphasU'
+    (t / 'kinematicCloud:alphasUDisplacementMean').write_text('')
+    assert (rm.solids_flux_field(str(tmp_path), '5')
+            == 'kinematicCloud:alphasUDisplacement')

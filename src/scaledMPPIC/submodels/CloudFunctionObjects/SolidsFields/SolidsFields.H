@@ -34,9 +34,9 @@ Description
     the start of the step, then by a packing (and damping) correction UCorrect,
     which is also added to its velocity. With the particle-stress force of
     stressGradient there is no correction and the two fluxes agree; with
-    the explicit packing model the end-of-step velocity carries a correction
-    that the next step's correction move undoes, so only the displacement
-    flux conserves the solids (its mean across a closed bed's width is zero).
+    the explicit packing model they do not, and only the displacement flux
+    conserves the solids: across a closed bed's width its mean is zero, the
+    end-of-step velocity's was 1.5-3 mm/s upward on the quick beds.
 
 Usage
     In constant/cloudProperties:
