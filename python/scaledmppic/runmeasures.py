@@ -14,9 +14,9 @@
 #   kinematicCloud:alphasU and :alphas) across the width at given heights.
 #   Where the run wrote it, the flux is kinematicCloud:alphasUDisplacement,
 #   the parcels' moves over the step (solidsFields): with the explicit
-#   packing model the end-of-step velocity carries the packing correction
-#   and its width mean is not zero (2-3 mm/s upward on bed 1 quick), the
-#   displacement flux's is. result.json names the field (solids_flux).
+#   packing model the end-of-step velocity's width mean is not zero in a
+#   closed bed (2.6-2.8 mm/s upward on bed 1 quick), the displacement
+#   flux's is (doc/physics.md). result.json names the field (solids_flux).
 # - The bed height (bedMonitor's, weighted by the step) and the inlet
 #   pressure (inletPressure): its rms about its mean and its dominant
 #   frequency (the peak of the mean periodogram of the blocks, Hann window).

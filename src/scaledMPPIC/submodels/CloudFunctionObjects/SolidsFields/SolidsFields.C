@@ -43,13 +43,14 @@ void Foam::SolidsFields<CloudType>::makeFields()
             zeroGradientFvPatchScalarField::typeName
         )
     );
-    alphasU_.reset
-    (
-        new volVectorField
+    // the two fluxes: m/s, written with the case's fields
+    const auto flux = [&](const word& name)
+    {
+        return new volVectorField
         (
             IOobject
             (
-                cloudName + ":alphasU",
+                cloudName + ":" + name,
                 mesh.time().timeName(),
                 mesh,
                 IOobject::NO_READ,
@@ -58,25 +59,10 @@ void Foam::SolidsFields<CloudType>::makeFields()
             mesh,
             dimensionedVector(dimVelocity, Zero),
             zeroGradientFvPatchVectorField::typeName
-        )
-    );
-    alphasUDisplacement_.reset
-    (
-        new volVectorField
-        (
-            IOobject
-            (
-                cloudName + ":alphasUDisplacement",
-                mesh.time().timeName(),
-                mesh,
-                IOobject::NO_READ,
-                IOobject::AUTO_WRITE
-            ),
-            mesh,
-            dimensionedVector(dimVelocity, Zero),
-            zeroGradientFvPatchVectorField::typeName
-        )
-    );
+        );
+    };
+    alphasU_.reset(flux("alphasU"));
+    alphasUDisplacement_.reset(flux("alphasUDisplacement"));
 }
 
 

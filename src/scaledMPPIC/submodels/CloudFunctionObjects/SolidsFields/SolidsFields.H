@@ -36,7 +36,7 @@ Description
     stressGradient there is no correction and the two fluxes agree; with
     the explicit packing model they do not, and only the displacement flux
     conserves the solids: across a closed bed's width its mean is zero, the
-    end-of-step velocity's was 1.5-3 mm/s upward on the quick beds.
+    end-of-step velocity's was 2.6-2.8 mm/s upward on bed 1 quick.
 
 Usage
     In constant/cloudProperties:
@@ -49,8 +49,8 @@ Usage
         }
     }
     \endverbatim
-    and in system/controlDict a fieldAverage of kinematicCloud:alphas and
-    kinematicCloud:alphasU.
+    and in system/controlDict a fieldAverage of kinematicCloud:alphas,
+    kinematicCloud:alphasU and kinematicCloud:alphasUDisplacement.
 
 SourceFiles
     SolidsFields.C
