@@ -35,16 +35,18 @@ def signal_when(cmd, cwd, log, ready, sig, timeout=600, end_timeout=300):
                 p.kill()
 
 
-def run_solver(case, ranks=1):
+def run_solver(case, ranks=1, all_times=False):
     """scaledMPPICFoam on a case: serially, or decomposePar, mpirun -np
-    ranks -parallel and reconstructPar of the latest time."""
+    ranks -parallel and reconstructPar of the latest time (all_times: of
+    every written time)."""
     if ranks == 1:
         run(['scaledMPPICFoam'], cwd=case, log='log.scaledMPPICFoam')
         return case
     run(['decomposePar'], cwd=case, log='log.decomposePar')
     run(['mpirun', '-np', str(ranks), 'scaledMPPICFoam', '-parallel'],
         cwd=case, log='log.scaledMPPICFoam')
-    run(['reconstructPar', '-latestTime'], cwd=case, log='log.reconstructPar')
+    run(['reconstructPar'] + ([] if all_times else ['-latestTime']), cwd=case,
+        log='log.reconstructPar')
     return case
 
 

@@ -46,13 +46,7 @@ def test_displacement_flux_is_how_far_the_solids_moved(tmp_path, ranks):
     ms.explicit_isotropy(case)
     fc.run(['postProcess', '-func', 'writeCellVolumes', '-time', '0'],
            cwd=case, log='log.writeCellVolumes')
-    if ranks == 1:
-        fc.run_solver(case)
-    else:
-        fc.run(['decomposePar'], cwd=case, log='log.decomposePar')
-        fc.run(['mpirun', '-np', str(ranks), 'scaledMPPICFoam', '-parallel'],
-               cwd=case, log='log.scaledMPPICFoam')
-        fc.run(['reconstructPar'], cwd=case, log='log.reconstructPar')
+    fc.run_solver(case, ranks, all_times=True)
     times = fc.time_dirs(case)[-6:]
     for a, b in zip(times[:-1], times[1:]):
         moved = (solids_moment(os.path.join(case, b))

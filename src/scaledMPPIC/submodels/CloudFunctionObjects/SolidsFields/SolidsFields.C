@@ -150,15 +150,9 @@ void Foam::SolidsFields<CloudType>::postEvolve()
     alphas_->correctBoundaryConditions();
     alphasU_->correctBoundaryConditions();
 
-    // moved_ is empty if the cloud did not evolve through preEvolve
-    vectorField& alphasUDisplacement =
-        alphasUDisplacement_->primitiveFieldRef();
-    alphasUDisplacement = Zero;
-    if (moved_.size() == V.size())
-    {
-        alphasUDisplacement =
-            moved_/(V*this->owner().mesh().time().deltaTValue());
-    }
+    // moved_ was started in preEvolve, which the cloud calls every step
+    alphasUDisplacement_->primitiveFieldRef() =
+        moved_/(V*this->owner().mesh().time().deltaTValue());
     alphasUDisplacement_->correctBoundaryConditions();
 
     CloudFunctionObject<CloudType>::postEvolve();
