@@ -104,20 +104,38 @@ def make_bed(dest, tutorial='bubblingBed1', nx=14, ny=40, height=0.4,
     return dest
 
 
+MESH_BLOCKS = ('single', 'alternatingColumns')
+
+
+def mesh_blocks(case):
+    """The case's caseSettings meshBlocks: single (system/blockMeshDict, also
+    where caseSettings does not say) or alternatingColumns."""
+    settings = os.path.join(case, 'system', 'caseSettings')
+    text = open(settings).read() if os.path.exists(settings) else ''
+    m = re.search(r'^meshBlocks\s+(\w+)\s*;', text, re.M)
+    if m and m.group(1) not in MESH_BLOCKS:
+        raise RunError('%s: meshBlocks %s: allowed %s'
+                       % (settings, m.group(1), ' or '.join(MESH_BLOCKS)))
+    return m.group(1) if m else 'single'
+
+
+def mesh_tag(case):
+    """The case's mesh in a run's name: '' for one block (the names runs
+    had before the meshes were named), '-alternatingColumns' otherwise, so
+    that runs of the same cells on other blocks never share a folder or a
+    kept result."""
+    blocks = mesh_blocks(case)
+    return '' if blocks == 'single' else '-' + blocks
+
+
 def block_mesh(case):
     """Mesh the case as its Allrun does: blockMesh on system/blockMeshDict,
     or with caseSettings' meshBlocks alternatingColumns on the blocks
     scaledmppic.columnmesh writes for its grid."""
-    settings = os.path.join(case, 'system', 'caseSettings')
-    text = open(settings).read() if os.path.exists(settings) else ''
-    m = re.search(r'^meshBlocks\s+(\w+)\s*;', text, re.M)
-    if m and m.group(1) == 'alternatingColumns':
+    if mesh_blocks(case) == 'alternatingColumns':
         run(['blockMesh', '-dict', os.path.relpath(columnmesh.write(case),
                                                    case)],
             cwd=case, log='log.blockMesh')
-    elif m and m.group(1) != 'single':
-        raise RunError('%s: meshBlocks %s: allowed single or '
-                       'alternatingColumns' % (settings, m.group(1)))
     else:
         run(['blockMesh'], cwd=case, log='log.blockMesh')
 

@@ -126,12 +126,14 @@ class Case:
 
     def __init__(self, a, candidate, seed=1):
         self.a, self.candidate, self.seed = a, candidate, seed
-        # the run by bed, grid variant, method, n_p, candidate, the packed
-        # bed's seed (unnamed for 1, the tutorials' own) and its window
-        # (unnamed for the study's own)
+        # the run by bed, grid variant, the tutorial's mesh (unnamed for
+        # one block), method, n_p, candidate, the packed bed's seed
+        # (unnamed for 1, the tutorials' own) and its window (unnamed for
+        # the study's own)
         own = abs(a.time - TIME) < 1e-9 and abs(a.statsFrom - STATS_FROM) < 1e-9
-        self.name = '%s-%s-%s-np%d-%s%s%s' % (
-            sweep.bed_tag(a.bed), a.variant, a.model, a.np, candidate,
+        self.name = '%s-%s%s-%s-np%d-%s%s%s' % (
+            sweep.bed_tag(a.bed), a.variant,
+            fc.mesh_tag(sweep.tutorial_dir(a.bed)), a.model, a.np, candidate,
             '' if seed == 1 else '-seed%d' % seed,
             '' if own else '-stats%g-%gs' % (a.statsFrom, a.time))
         self.case = os.path.join(a.runs, self.name)

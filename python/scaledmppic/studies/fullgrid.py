@@ -12,6 +12,7 @@ import shutil
 import subprocess
 import sys
 import numpy as np
+from .. import foamcase as fc
 from .. import runmeasures
 from . import sweep
 from ..runmeasures import core_annulus
@@ -195,8 +196,9 @@ def run(a):
             sys.exit('fullGrid: -case %s: no postProcessing folder (not a '
                      'run)' % case)
     else:
-        case = os.path.join(a.runs, 'fullgrid-bed%s-np%d-%s'
-                            % (a.bed, a.np, a.model))
+        case = os.path.join(a.runs, 'fullgrid-bed%s-np%d-%s%s'
+                            % (a.bed, a.np, a.model,
+                               fc.mesh_tag(sweep.tutorial_dir(a.bed))))
         make_and_run(a, case)
     t0, t1 = case_setting(case, 'statsStart'), case_setting(case, 'endTime')
     verdict = read_verdict(case) or {}

@@ -52,15 +52,20 @@ def make_and_run(case, candidate, end_time, source, seed=None):
                  % (candidate, rc, log, case))
 
 
-def run_label(candidate, seed):
-    """A run's folder: the candidate, and its seed unless it is 1 (the
-    tutorials' own packedBedDict seed, that the first runs were made with)."""
-    return candidate if seed == 1 else '%s-seed%d' % (candidate, seed)
+def run_label(candidate, seed, mesh='single'):
+    """A run's folder: the candidate, its seed unless it is 1 (the
+    tutorials' own packedBedDict seed, that the first runs were made with),
+    and the source's meshBlocks unless one block (the runs made before the
+    meshes were named), so that runs on other blocks of the same cells
+    never share a kept result."""
+    return '%s%s%s' % (candidate, '' if seed == 1 else '-seed%d' % seed,
+                       '' if mesh == 'single' else '-' + mesh)
 
 
 def kept_results(kept):
     """Every kept window's result in the folder kept, by window, candidate
-    and seed (a result kept before seeds were named has seed 1)."""
+    and seed (a result kept before seeds or meshes were named has seed 1,
+    on one block)."""
     every = []
     for label in sorted(os.listdir(kept)):
         folder = os.path.join(kept, label)
@@ -68,6 +73,7 @@ def kept_results(kept):
             if name.startswith('result-') and name.endswith('.json'):
                 r = json.load(open(os.path.join(folder, name)))
                 r.setdefault('seed', 1)
+                r.setdefault('mesh_blocks', 'single')
                 if r['candidate'] in CANDIDATES:
                     every.append(r)
     every.sort(key=lambda r: (r['from_s'], list(CANDIDATES).index(
@@ -144,7 +150,7 @@ def run(a):
     window = window_name(a.t0, a.time)
     for c in a.candidates:
         for seed in a.seeds:
-            label = run_label(c, seed)
+            label = run_label(c, seed, fc.mesh_blocks(a.case))
             res = os.path.join(kept, label, 'result-%s.json' % window)
             if os.path.exists(res):
                 results[label] = json.load(open(res))
@@ -154,7 +160,7 @@ def run(a):
             case = os.path.join(a.runs, label)
             make_and_run(case, c, a.time, a.case, seed)
             r = measure(case, a.t0, a.time)
-            r.update(candidate=c, seed=seed)
+            r.update(candidate=c, seed=seed, mesh_blocks=fc.mesh_blocks(a.case))
             os.makedirs(os.path.dirname(res), exist_ok=True)
             json.dump(r, open(res, 'w'), indent=1)
             results[label] = r
@@ -166,7 +172,8 @@ def run(a):
             'bubble_diameter_median', 'bubble_diameter_max',
             'rising_share_central_half', 'rise_velocity_median',
             'pressure_rms_Pa', 'pressure_frequency_Hz', 'pressure_peak_share',
-            'mean_bed_height_m', 'cpu_s_per_sim_s', 'wall_s_per_sim_s']
+            'mean_bed_height_m', 'cpu_s_per_sim_s', 'wall_s_per_sim_s',
+            'mesh_blocks']
     every = kept_results(kept)
     with open(os.path.join(a.out, 'summary.csv'), 'w', newline='') as f:
         w = csv.DictWriter(f, fieldnames=cols, extrasaction='ignore')
@@ -184,7 +191,8 @@ def run(a):
                                 r['pressure_peak_share']))
     # the window's charts show every candidate kept for it, not only the
     # ones of this call
-    plots(a, {run_label(r['candidate'], r['seed']): r for r in every
+    plots(a, {run_label(r['candidate'], r['seed'],
+                        r.get('mesh_blocks', 'single')): r for r in every
               if abs(r['from_s'] - a.t0) < 1e-9 and abs(r['to_s'] - a.time) < 1e-9})
 
 

@@ -37,6 +37,7 @@ import numpy as np
 
 from .. import bedstats
 from .. import deviation as dv
+from .. import foamcase as fc
 from .. import runmeasures
 from . import bubblingcheck
 from ..foamio import (case_setting, time_dirs, cumulative_over_parts,
@@ -113,7 +114,10 @@ class Run:
         self.want_profiles = profiles    # false: a stability run
         self.side_by_side = None         # runs of the call (its -jobs)
         self.grid = '%dx%d' % (nx, ny)
-        folder = os.path.join('%s-%s-%s' % (bed_tag(bed), variant, self.grid),
+        # the blocks of the copied case's mesh (named unless one block)
+        self.mesh = fc.mesh_blocks(tutorial_dir(bed))
+        folder = os.path.join('%s-%s-%s%s' % (bed_tag(bed), variant, self.grid,
+                                              fc.mesh_tag(tutorial_dir(bed))),
                               '%s-np%d%s%s' % (model, n_p, suffix,
                                                '' if seed is None
                                                else '-seed%d' % seed))
@@ -126,8 +130,9 @@ class Run:
         self.finished = threading.Event()
 
     def label(self):
-        return 'bed %s %s %s %s%s n_p %d%s deltaT %s' % (
-            self.bed, self.variant, self.grid, self.model,
+        return 'bed %s %s %s%s %s%s n_p %d%s deltaT %s' % (
+            self.bed, self.variant, self.grid,
+            '' if self.mesh == 'single' else ' ' + self.mesh, self.model,
             ' ' + self.tag if self.tag else '', self.n_p,
             '' if self.seed is None else ' seed %d' % self.seed,
             'adaptive' if self.delta_t is None else '%g' % self.delta_t)
@@ -353,7 +358,7 @@ class Run:
         times = [t for t in time_dirs(self.case) if float(t) > 0]
         last = float(times[-1]) if times else 0.0
         res = dict(bed=self.bed, variant=self.variant, grid=self.grid,
-                   model=self.model, n_p=self.n_p, ranks=self.ranks,
+                   mesh_blocks=self.mesh, model=self.model, n_p=self.n_p, ranks=self.ranks,
                    end_time=self.end_time, stats_from=self.stats_from,
                    delta_t=self.delta_t, last_time=last,
                    role='sweep' if self.want_profiles else 'stability')
