@@ -101,6 +101,7 @@ def test_a_candidate_that_fails_is_a_row_with_its_reason(tmp_path):
     assert [r['outcome'] for r in rows] == [
         'ok', 'failed at 0.0021 s: the gas Courant number 99']
     assert rows[1]['bubble_d_by_band'] == '' and rows[1]['p_rms'] == ''
+    assert rows[1]['vp_from'] == ''      # no v_p measured
 
 
 def test_seeds_name_their_runs_and_rows(tmp_path):

@@ -300,7 +300,9 @@ def summary_row(r):
     row['bubble_d_by_band'] = joined(r.get('bubble_d'))
     row['bubbles_by_band'] = joined(r.get('bubbles_by_band'))
     row['darton_by_band'] = joined(r.get('darton'))
-    row['vp_from'] = VP_FROM[r.get('solids_flux', rm.CLOUD + ':alphasU')]
+    # a failed run measured no v_p
+    row['vp_from'] = (VP_FROM[r.get('solids_flux', rm.CLOUD + ':alphasU')]
+                      if row['outcome'] == 'ok' else None)
     b = r.get('bubbling_check') or {}
     if b:
         stride = b.get('pair_stride', 1)
