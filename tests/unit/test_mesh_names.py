@@ -82,3 +82,19 @@ def test_a_lateral_seeding_run_names_its_mesh():
     assert lateralseeding.run_label('fastGas', 3, 'single') == 'fastGas-seed3'
     assert lateralseeding.run_label('fastGas', 3, 'alternatingColumns') == \
         'fastGas-seed3-alternatingColumns'
+
+
+def test_a_case_of_unknown_mesh_is_a_usage_error_of_the_sweep(tmp_path):
+    """validation/Allrun -case names the case's bad meshBlocks in its usage
+    error, before any run is made."""
+    from scaledmppic.commands import UsageError
+    from scaledmppic.studies import runsweep
+    a = argparse.Namespace(
+        runs=str(tmp_path/'runs'), out=None, variant=None, bed='reference',
+        case=bed_case(tmp_path/'bad', 'checkerboard'), ranks=1, jobs=1,
+        hours=None, models=['none'], deltaT=[], seeds=[1])
+    with pytest.raises(UsageError) as e:
+        runsweep.run(a)
+    assert 'meshBlocks checkerboard: allowed single or alternatingColumns' \
+        in str(e.value)
+    assert not (tmp_path/'runs').exists()

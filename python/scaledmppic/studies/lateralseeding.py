@@ -137,6 +137,10 @@ def run(a):
     if not os.path.isfile(os.path.join(a.case, 'Allrun')):
         raise UsageError('-case %s: not a case with an Allrun (a copy of '
                          'tutorials/referenceBed)' % a.case)
+    try:                      # its mesh names its runs (run_label)
+        mesh = fc.mesh_blocks(a.case)
+    except fc.RunError as e:
+        raise UsageError('-case %s' % e)
     same = os.path.realpath(a.case) == os.path.realpath(tutorial)
     for option, value, default in (
             ('-out', a.out, os.path.join(HERE, 'report', 'lateral-seeding')),
@@ -150,7 +154,7 @@ def run(a):
     window = window_name(a.t0, a.time)
     for c in a.candidates:
         for seed in a.seeds:
-            label = run_label(c, seed, fc.mesh_blocks(a.case))
+            label = run_label(c, seed, mesh)
             res = os.path.join(kept, label, 'result-%s.json' % window)
             if os.path.exists(res):
                 results[label] = json.load(open(res))
@@ -160,7 +164,7 @@ def run(a):
             case = os.path.join(a.runs, label)
             make_and_run(case, c, a.time, a.case, seed)
             r = measure(case, a.t0, a.time)
-            r.update(candidate=c, seed=seed, mesh_blocks=fc.mesh_blocks(a.case))
+            r.update(candidate=c, seed=seed, mesh_blocks=mesh)
             os.makedirs(os.path.dirname(res), exist_ok=True)
             json.dump(r, open(res, 'w'), indent=1)
             results[label] = r

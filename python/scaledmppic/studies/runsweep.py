@@ -5,6 +5,7 @@
 # -----------------------------------------------------------------------------
 import os
 import subprocess
+from .. import foamcase as fc
 from . import sweep
 from . import sweepreport
 from . import reference
@@ -116,6 +117,11 @@ def run(a):
     if a.case and not os.path.isfile(os.path.join(a.case, 'system',
                                                    'caseSettings')):
         raise UsageError('-case %s: not a bed case (no system/caseSettings)' % a.case)
+    if a.case:
+        try:                  # its mesh names its runs (sweep.Run)
+            fc.mesh_blocks(a.case)
+        except fc.RunError as e:
+            raise UsageError('-case %s' % e)
     if a.case and a.bed in REFERENCE_BEDS:
         # a changed bed on the tutorial's grid has the tutorial's run
         # folders: its raw runs go to a folder named by the case, so that
