@@ -223,3 +223,33 @@ def test_adaptive_step_study_tabulates_every_kept_pair(tmp_path):
         rows = list(csv.DictReader(f))
     assert len(rows) == 2*len(pairs)
     assert ({'bed%s-%s' % (r['bed'], r['model']) for r in rows} == pairs)
+
+
+@pytest.mark.quick
+def test_the_last_step_is_written_whatever_the_fixed_step(tmp_path):
+    """A fixed step of 3e-4 s writes every 1e-3 s at the first step past
+    each write time (0.9, 2.1 ms), and the run stops within half a step of
+    its end, 2.7 ms: OpenFOAM alone ends at 2.7 ms with the last write at
+    2.1 ms, the last 0.6 ms unwritten. The solver makes the last step a
+    write time; a continued run, whose writes are counted from the time it
+    restarts from, ends written too."""
+    dt, end = 3e-4, 2.7e-3
+    case = fc.make_bed(str(tmp_path/'bed'), end_time=end,
+                       write_interval=1e-3, delta_t=dt)
+    fc.run_solver(case)
+    last = time_dirs(case)[-1]
+    assert abs(float(last) - end) <= 0.5*dt, time_dirs(case)
+    for field in ('U.air', 'alpha.air',
+                  'lagrangian/kinematicCloud/positions'):
+        assert os.path.exists(os.path.join(case, last, field)), field
+    # the guard's verdict: a run that reached its end, not one stopped
+    assert read_verdict(case)['outcome'] == 'ok'
+    # continued from 2.7 ms to 5.2 ms: writes at 3.6 and 4.8 ms, then the last
+    # step, 5.1 ms
+    # (make_bed's ascii writes left caseSettings expanded in controlDict)
+    fc.foam_set(case, CONTROL, 'endTime', 5.2e-3)
+    fc.run_solver(case)
+    last = time_dirs(case)[-1]
+    assert abs(float(last) - 5.2e-3) <= 0.5*dt, time_dirs(case)
+    assert os.path.exists(os.path.join(case, last, 'U.air'))
+    assert read_verdict(case)['outcome'] == 'ok'

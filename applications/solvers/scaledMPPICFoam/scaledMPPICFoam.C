@@ -45,7 +45,8 @@ Description
     diagnostics are function objects (libscaledMPPICFunctionObjects:
     divergenceGuard, bedMonitor) under functions in system/controlDict.
     With adjustTimeStep yes the step follows the gas and parcel Courant
-    numbers and the packing model's limit (cloudTimeStep).
+    numbers and the packing model's limit (cloudTimeStep). The last step
+    is always written, whatever the step and the start time.
 
 Usage
     scaledMPPICFoam [-cloud name] [-parallel]
@@ -166,7 +167,29 @@ int main(int argc, char *argv[])
 
         timeStep.update(CoNum);
 
+        // The last step is a write time. OpenFOAM writes on the interval
+        // counted from the start time, and a run stops within half a step
+        // of its end: a fixed step that does not divide the interval, or a
+        // restart from a time off the interval's grid, would end between
+        // writes with the last state and averages unwritten. stopAt
+        // writeNow makes the step a write time; stopAt endTime again after
+        // it keeps the end where controlDict puts it (the run ends at the
+        // same step, and the guard's verdict is that it reached its end)
+        const scalar dt = runTime.deltaTValue();
+        const bool lastStep =
+            runTime.stopAt() == Time::saEndTime
+         && runTime.value() + dt >= runTime.endTime().value() - 0.5*dt;
+        if (lastStep)
+        {
+            runTime.stopAt(Time::saWriteNow);
+        }
+
         ++runTime;
+
+        if (lastStep)
+        {
+            runTime.stopAt(Time::saEndTime);
+        }
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
