@@ -119,12 +119,11 @@ def mesh_blocks(case):
     return m.group(1) if m else 'single'
 
 
-def mesh_tag(case):
-    """The case's mesh in a run's name: '' for one block (the names runs
-    had before the meshes were named), '-alternatingColumns' otherwise, so
-    that runs of the same cells on other blocks never share a folder or a
-    kept result."""
-    blocks = mesh_blocks(case)
+def mesh_tag(blocks):
+    """A mesh's blocks (mesh_blocks) in a run's name: '' for one block (the
+    names runs had before the meshes were named), '-alternatingColumns'
+    otherwise, so that runs of the same cells on other blocks never share a
+    folder or a kept result."""
     return '' if blocks == 'single' else '-' + blocks
 
 

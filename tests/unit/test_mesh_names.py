@@ -29,13 +29,14 @@ def bed_case(path, blocks):
 def test_the_mesh_blocks_are_read_from_case_settings(tmp_path, blocks, want):
     case = bed_case(tmp_path/'c', blocks)
     assert fc.mesh_blocks(case) == want
-    assert fc.mesh_tag(case) == ('' if want == 'single' else '-' + want)
+    assert fc.mesh_tag(fc.mesh_blocks(case)) == \
+        ('' if want == 'single' else '-' + want)
 
 
 def test_an_unknown_mesh_is_refused_with_what_is_allowed(tmp_path):
     case = bed_case(tmp_path/'c', 'checkerboard')
     with pytest.raises(fc.RunError) as e:
-        fc.mesh_tag(case)
+        fc.mesh_blocks(case)
     assert 'caseSettings: meshBlocks checkerboard: allowed single or ' \
         'alternatingColumns' in str(e.value)
 

@@ -133,7 +133,8 @@ class Case:
         own = abs(a.time - TIME) < 1e-9 and abs(a.statsFrom - STATS_FROM) < 1e-9
         self.name = '%s-%s%s-%s-np%d-%s%s%s' % (
             sweep.bed_tag(a.bed), a.variant,
-            fc.mesh_tag(sweep.tutorial_dir(a.bed)), a.model, a.np, candidate,
+            fc.mesh_tag(fc.mesh_blocks(sweep.tutorial_dir(a.bed))),
+            a.model, a.np, candidate,
             '' if seed == 1 else '-seed%d' % seed,
             '' if own else '-stats%g-%gs' % (a.statsFrom, a.time))
         self.case = os.path.join(a.runs, self.name)

@@ -198,7 +198,8 @@ def run(a):
     else:
         case = os.path.join(a.runs, 'fullgrid-bed%s-np%d-%s%s'
                             % (a.bed, a.np, a.model,
-                               fc.mesh_tag(sweep.tutorial_dir(a.bed))))
+                               fc.mesh_tag(fc.mesh_blocks(
+                                   sweep.tutorial_dir(a.bed)))))
         make_and_run(a, case)
     t0, t1 = case_setting(case, 'statsStart'), case_setting(case, 'endTime')
     verdict = read_verdict(case) or {}

@@ -59,7 +59,7 @@ def run_label(candidate, seed, mesh='single'):
     meshes were named), so that runs on other blocks of the same cells
     never share a kept result."""
     return '%s%s%s' % (candidate, '' if seed == 1 else '-seed%d' % seed,
-                       '' if mesh == 'single' else '-' + mesh)
+                       fc.mesh_tag(mesh))
 
 
 def kept_results(kept):

@@ -117,7 +117,7 @@ class Run:
         # the blocks of the copied case's mesh (named unless one block)
         self.mesh = fc.mesh_blocks(tutorial_dir(bed))
         folder = os.path.join('%s-%s-%s%s' % (bed_tag(bed), variant, self.grid,
-                                              fc.mesh_tag(tutorial_dir(bed))),
+                                              fc.mesh_tag(self.mesh)),
                               '%s-np%d%s%s' % (model, n_p, suffix,
                                                '' if seed is None
                                                else '-seed%d' % seed))
@@ -358,7 +358,8 @@ class Run:
         times = [t for t in time_dirs(self.case) if float(t) > 0]
         last = float(times[-1]) if times else 0.0
         res = dict(bed=self.bed, variant=self.variant, grid=self.grid,
-                   mesh_blocks=self.mesh, model=self.model, n_p=self.n_p, ranks=self.ranks,
+                   mesh_blocks=self.mesh, model=self.model, n_p=self.n_p,
+                   ranks=self.ranks,
                    end_time=self.end_time, stats_from=self.stats_from,
                    delta_t=self.delta_t, last_time=last,
                    role='sweep' if self.want_profiles else 'stability')
