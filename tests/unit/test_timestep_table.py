@@ -5,7 +5,8 @@
 # by the exponent m; a result copied into several folders listed once, the
 # n_p 1 rows left out of the methods' (and the fixed-step runs from the
 # exponent table); the n_p 1 answer at a fixed step against its adaptive
-# seeds, beside their own spread.
+# seeds, beside their own spread, and any n_p 1 run (another depth: np1.csv,
+# -referenceOf) the same way.
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
 import csv
@@ -124,8 +125,9 @@ def test_errors_by_exponent_in_order_and_copies_once(tmp_path):
     assert os.path.exists(os.path.join(study, 'exponent.png'))
 
 
-def kept(folder, name, axial, height, delta_t=None, cpu=300.0):
-    """A kept n_p 1 result: the bed (z < 0.1 m) at eps_s axial."""
+def kept(folder, name, axial, height, delta_t=None, cpu=300.0, **more):
+    """A kept n_p 1 result: the bed (z < 0.1 m) at eps_s axial; more:
+    other entries of its result.json (seed, parcels)."""
     z = [0.005 + 0.01*i for i in range(20)]
     prof = [axial if zi < 0.1 else 0.0 for zi in z]
     lat = [dict(height=0.05, eps=[axial, axial], vp=[0.1, -0.1])]
@@ -136,7 +138,7 @@ def kept(folder, name, axial, height, delta_t=None, cpu=300.0):
                        z=z, axial=prof, axial_blocks=[prof]*5, lateral=lat,
                        bed_height=height, pressure_frequency=5.5,
                        pressure_rms=87.0, end_time=12.0, steps=12000,
-                       cpu_s=cpu*12), f)
+                       cpu_s=cpu*12, **more), f)
 
 
 def test_the_reference_at_half_its_step_against_its_seeds(tmp_path):
@@ -170,3 +172,45 @@ def test_the_reference_at_half_its_step_against_its_seeds(tmp_path):
     assert float(got[('lateral_eps_s', 'fixed 0.000329')]['error']) == \
         pytest.approx(0.03, rel=1e-6)
     assert ('axial_eps_s', 'fixed 0.0001') not in got
+
+
+def test_the_reference_at_another_depth_against_its_seeds(tmp_path):
+    """np1.csv: an adaptive n_p 1 run of a deeper bed (twice the parcels)
+    against the mean of the adaptive seeds, beside their spread; a copy of
+    one of the seeds kept beside it is not a run of its own. By hand: the
+    seeds at eps_s 0.50 and 0.52 (mean 0.51), the deep run at 0.505: axial
+    error 0.005; bed height |0.1015 - 0.101| = 0.0005 m."""
+    out, deep = str(tmp_path / 'reference'), str(tmp_path / 'deep-np1')
+    summary(out, [('reference', 1, 'adaptive', 6.6e-4, 0.001, 377)])
+    kept(out, 'none-np1-seed1', 0.50, 0.100, seed=1, parcels=96467)
+    kept(out, 'none-np1-seed2', 0.52, 0.102, seed=2, parcels=96467)
+    summary(deep, [])
+    kept(deep, 'none-np1-seed1', 0.505, 0.1015, None, 700.0, seed=1,
+         parcels=192935)
+    # a copy of the shallow seed 2 (as the depth study keeps them)
+    os.makedirs(os.path.join(deep, 'copy'))
+    kept(os.path.join(deep, 'copy'), 'none-np1-seed2', 0.52, 0.102, seed=2,
+         parcels=96467)
+    os.rename(os.path.join(deep, 'copy', 'runs', 'reference-quick-21x50',
+                           'none-np1-seed2'),
+              os.path.join(deep, 'runs', 'reference-quick-21x50',
+                           'none-np1-seed2'))
+    rows = reference.write_np1(out, [deep])
+    with open(os.path.join(out, 'np1.csv')) as f:
+        table = list(csv.DictReader(f))
+    assert len(table) == len(rows)
+    got = {(r['metric'], r['source']): r for r in table}
+    own = got[('axial_eps_s', 'reference')]
+    assert (own['error'], own['parcels']) == ('0.001', '96467')
+    at = got[('axial_eps_s', 'deep-np1')]
+    assert float(at['error']) == pytest.approx(0.005, rel=1e-6)
+    assert (at['step'], at['parcels'], at['seeds']) == ('adaptive', '192935',
+                                                       '1')
+    assert float(at['cpu_s_per_sim_s']) == pytest.approx(700.0)
+    assert float(got[('bed_height', 'deep-np1')]['error']) == \
+        pytest.approx(0.0005, rel=1e-6)
+    # the seeds' row first in each metric, and the copy is no row
+    assert table[0]['source'] == 'reference'
+    deep_rows = [r for r in table if r['source'] == 'deep-np1']
+    assert {r['parcels'] for r in deep_rows} == {'192935'}
+    assert len([r for r in deep_rows if r['metric'] == 'axial_eps_s']) == 1

@@ -399,37 +399,50 @@ def kept_results(folder):
     return found
 
 
-def reference_step_rows(out, folders):
-    """timestep.csv's n_p 1 rows: is the reference converged in its step?
-    The adaptive n_p 1 seeds' own spread (each seed against the mean of the
-    others, as out's summary has it), and the n_p 1 runs of folders at a
-    fixed step, per step, against the mean of out's adaptive n_p 1 runs
-    (one seed: no interval). The reference is converged in its step when
-    those errors lie within the seeds' own."""
-    def reference_runs(folder):
-        return [r for r in kept_results(folder) if r['n_p'] == 1
-                and r['outcome'] == 'ok' and 'axial_blocks' in r]
-    adaptive = [r for r in reference_runs(out) if r.get('delta_t') is None]
+def np1_runs(folder):
+    """The completed, measured n_p 1 runs kept in folder."""
+    return [r for r in kept_results(folder) if r['n_p'] == 1
+            and r['outcome'] == 'ok' and 'axial_blocks' in r]
+
+
+def same_run(a, b):
+    """a and b are one run (a kept result copied into another folder)."""
+    return all(a.get(k) == b.get(k) for k in
+               ('seed', 'delta_t', 'parcels', 'steps', 'cpu_s'))
+
+
+def reference_rows(out, folders, chosen):
+    """The n_p 1 answer against itself. First the adaptive n_p 1 seeds'
+    own spread (each seed against the mean of the others, as out's summary
+    has it), then the n_p 1 runs of folders for which chosen(run) holds
+    (the bed at another step, or another depth), grouped by step and parcel
+    count, against the mean of out's adaptive n_p 1 runs (one seed: no
+    interval). A copy of one of out's own runs is skipped. The answer does
+    not move with what those runs change when their errors lie within the
+    seeds' own spread."""
+    adaptive = [r for r in np1_runs(out) if r.get('delta_t') is None]
+    parcels = adaptive[0].get('parcels') if adaptive else None
     rows = []
     with open(os.path.join(out, 'summary.csv')) as f:
         for r in csv.DictReader(f):
             if r['method'] == 'reference' and r.get('step') == 'adaptive':
                 rows.append(dict(method='reference', n_p=1, step='adaptive',
-                                 deltaT=r['deltaT_mean'], seeds=r['seeds'],
-                                 metric=r['metric'], error=r['error'],
-                                 error_90=r['error_90'], **{COST: r[COST]},
-                                 outcome=r['outcome'],
+                                 deltaT=r['deltaT_mean'], parcels=parcels,
+                                 seeds=r['seeds'], metric=r['metric'],
+                                 error=r['error'], error_90=r['error_90'],
+                                 **{COST: r[COST]}, outcome=r['outcome'],
                                  source=os.path.basename(
                                      os.path.normpath(out))))
     if not adaptive:
         return rows
     ref = Reference(adaptive)
     for folder in folders:
-        by_step = {}
-        for r in reference_runs(folder):
-            if r.get('delta_t') is not None:
-                by_step.setdefault(r['delta_t'], []).append(r)
-        for dt, runs in sorted(by_step.items()):
+        groups = {}
+        for r in np1_runs(folder):
+            if chosen(r) and not any(same_run(r, a) for a in adaptive):
+                groups.setdefault((r.get('delta_t') or 0, r.get('parcels')),
+                                  []).append(r)
+        for (dt, n), runs in sorted(groups.items()):
             errs = [errors(r, ref) for r in runs]
             for metric in METRICS:
                 values = [e[ERROR_KEY[metric]] for e in errs
@@ -438,13 +451,38 @@ def reference_step_rows(out, folders):
                     continue
                 m, _, i90 = spread(values)
                 rows.append(dict(
-                    method='reference', n_p=1, step='fixed %g' % dt,
+                    method='reference', n_p=1,
+                    step='fixed %g' % dt if dt else 'adaptive',
                     deltaT=float(np.mean([mean_step(r) for r in runs])),
-                    seeds=len(runs), metric=metric, error=m, error_90=i90,
+                    parcels=n, seeds=len(runs), metric=metric, error=m,
+                    error_90=i90,
                     **{COST: float(np.mean([r['cpu_s']/simulated(r)
                                             for r in runs]))},
                     outcome='ok',
                     source=os.path.basename(os.path.normpath(folder))))
+    return rows
+
+
+def reference_step_rows(out, folders):
+    """timestep.csv's n_p 1 rows: is the reference converged in its step?
+    reference_rows with the n_p 1 runs of folders at a fixed step. The
+    reference is converged in its step when their errors lie within the
+    seeds' own spread."""
+    return reference_rows(out, folders, lambda r: r.get('delta_t') is not None)
+
+
+NP1 = ['step', 'deltaT', 'parcels', 'seeds', 'metric', 'error', 'error_90',
+       COST, 'source']
+
+
+def write_np1(out, folders):
+    """np1.csv in out: reference_rows with every n_p 1 run of folders (at
+    any step, on any bed of the same grid, e.g. the bed at twice its
+    depth), by metric, the seeds' own spread first."""
+    rows = sorted(reference_rows(out, folders, lambda r: True),
+                  key=lambda r: (r['metric'], r['source'] != os.path.basename(
+                      os.path.normpath(out)), r['source']))
+    write_table(os.path.join(out, 'np1.csv'), NP1, rows)
     return rows
 
 

@@ -262,6 +262,9 @@ def run(a):
             if a.exponentOf:
                 reference.write_exponent(a.out, [os.path.abspath(d)
                                                  for d in a.exponentOf])
+            if a.referenceOf:
+                reference.write_np1(a.out, [os.path.abspath(d)
+                                            for d in a.referenceOf])
             if a.timestepOf:
                 reference.write_timestep(a.out, [os.path.abspath(d)
                                                  for d in a.timestepOf])
