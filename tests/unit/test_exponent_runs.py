@@ -66,3 +66,21 @@ def test_a_reference_case_copy_has_raw_runs_of_its_own(tmp_path):
     assert a.runs == str(tmp_path/'runs'/'case-referenceBed-turned')
     assert runsweep.case_runs('/r', '/x/referenceBed') != \
         runsweep.case_runs('/r', '/y/referenceBed-mirrored')
+
+
+@pytest.mark.parametrize('flag', ['timestepOf', 'exponentOf', 'referenceOf'])
+def test_report_folders_of_other_runs_need_a_reference_bed(flag, tmp_path):
+    """-timestepOf, -exponentOf and -referenceOf feed tables that only the
+    reference beds' reports have: on a bed sweep they are refused, and so
+    is a folder that does not exist, rather than silently ignored."""
+    a = options(['none'])
+    a.bed = '1'
+    setattr(a, flag, [str(tmp_path)])
+    with pytest.raises(UsageError) as e:
+        runsweep.run(a)
+    assert '-' + flag in str(e.value) and 'reference' in str(e.value)
+    a = options(['none'])
+    setattr(a, flag, [str(tmp_path/'missing')])
+    with pytest.raises(UsageError) as e:
+        runsweep.run(a)
+    assert 'no such report folder' in str(e.value)

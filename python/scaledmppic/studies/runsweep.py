@@ -114,6 +114,17 @@ def run(a):
     variant = a.variant or 'quick'
     if a.bed in REFERENCE_BEDS and variant != 'quick':
         raise UsageError('-bed %s has only the quick variant' % a.bed)
+    for flag in ('timestepOf', 'exponentOf', 'referenceOf'):
+        # report folders read beside -out's own runs: only the reference
+        # beds' reports have the tables they feed
+        folders = getattr(a, flag, None) or []
+        if folders and a.bed not in REFERENCE_BEDS:
+            raise UsageError('-%s: only with a reference bed (-bed %s), not '
+                             '-bed %s' % (flag, ' or -bed '.join(REFERENCE_BEDS),
+                                          a.bed))
+        for d in folders:
+            if not os.path.isdir(d):
+                raise UsageError('-%s %s: no such report folder' % (flag, d))
     if a.case and not os.path.isfile(os.path.join(a.case, 'system',
                                                    'caseSettings')):
         raise UsageError('-case %s: not a bed case (no system/caseSettings)' % a.case)
