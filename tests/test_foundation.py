@@ -200,6 +200,34 @@ def test_parallel_metis_conserves_parcels_and_mass(tmp_path):
         assert 0 < k < n
 
 
+def test_a_parallel_run_stopped_before_reconstruction_goes_on(tmp_path):
+    """foamcase.continue_to (the studies' continuation) on a decomposed
+    case whose run ended before reconstructPar, its times on the processors
+    only: has_run sees that run, the solver goes on on both ranks from the
+    processors' latest time (not from 0), and the new times are
+    reconstructed."""
+    # binary: an ascii make_bed writes caseSettings into the controlDict,
+    # where continue_to's end time would not reach
+    case = fc.make_bed(str(tmp_path/'bed'), end_time=0.02, write_interval=0.01,
+                       ascii=False)
+    fc.run(['decomposePar'], cwd=case, log='log.decomposePar')
+    fc.run(['mpirun', '-np', '2', 'scaledMPPICFoam', '-parallel'], cwd=case,
+           log='log.scaledMPPICFoam')
+    assert not [t for t in fc.time_dirs(case) if float(t) > 0]
+    assert fc.decomposed_ranks(case) == 2 and fc.has_run(case)
+    rc, log = fc.continue_to(case, 0.04)
+    assert rc == 0
+    assert abs(float(fc.latest_time(case)) - 0.04) < 1e-9
+    text = open(os.path.join(case, log)).read()
+    steps = [float(t) for t in re.findall(r'^Time = (\S+)', text, re.M)]
+    assert 'nProcs : 2' in text
+    assert abs(steps[0] - 0.0202) < 1e-9 and abs(steps[-1] - 0.04) < 1e-9
+    # the processors' times reconstructed, the earlier ones among them
+    assert [round(float(t), 6) for t in fc.time_dirs(case)] == \
+        [0, 0.01, 0.02, 0.03, 0.04]
+    assert os.path.isdir(os.path.join(case, fc.latest_time(case), 'lagrangian'))
+
+
 @pytest.mark.quick
 def test_cached_tracking_geometry_is_bit_identical(tmp_path):
     """trackingGeometry cached (the default) against recomputed (OpenFOAM's

@@ -143,9 +143,21 @@ def latest_time(case):
     return time_dirs(case)[-1]
 
 
+def decomposed_ranks(case):
+    """How many processor folders the case has (0: not decomposed)."""
+    return sum(1 for d in os.listdir(case)
+               if re.fullmatch(r'processor\d+', d)) if os.path.isdir(case) else 0
+
+
 def has_run(case):
-    """Whether the case has written a time after 0 (a run to continue)."""
-    return os.path.isdir(case) and any(float(t) > 0 for t in time_dirs(case))
+    """Whether the case has written a time after 0 (a run to continue),
+    its own or, decomposed, its first processor's (a parallel run stopped
+    before it was reconstructed)."""
+    if not os.path.isdir(case):
+        return False
+    folders = [case] + ([os.path.join(case, 'processor0')]
+                        if decomposed_ranks(case) else [])
+    return any(float(t) > 0 for d in folders for t in time_dirs(d))
 
 
 def copy_changed(source, case, change=None):
@@ -169,20 +181,35 @@ def allrun(case, options):
 
 def continue_to(case, end, write_interval=None):
     """Continue the case's solver from its last written time to end (and
-    from then on write every write_interval s, when given). Returns (exit
-    code, the log's name); (0, None) when the case has reached end."""
+    from then on write every write_interval s, when given); a decomposed
+    case on its processors (mpirun, one rank each), its new times then
+    reconstructed. Returns (exit code, the log's name); (0, None) when the
+    case has reached end."""
+    ranks = decomposed_ranks(case)
     last = float(latest_time(case))
-    if last >= end - 1e-9:
-        return 0, None
-    foam_set(case, 'system/caseSettings', 'endTime', end)
-    if write_interval:
-        foam_set(case, 'system/caseSettings', 'writeInterval', write_interval)
-    name = 'log.scaledMPPICFoam-from-%g' % last
-    with open(os.path.join(case, name), 'w') as log:
-        rc = subprocess.run(['scaledMPPICFoam'], cwd=case, stdout=log,
-                            stderr=subprocess.STDOUT).returncode
-    return rc, name
-
+    name = None
+    if last < end - 1e-9:
+        # the solver starts from the processors' own latest time, which a
+        # parallel run stopped before its reconstruction has beyond last
+        foam_set(case, 'system/caseSettings', 'endTime', end)
+        if write_interval:
+            foam_set(case, 'system/caseSettings', 'writeInterval',
+                     write_interval)
+        name = 'log.scaledMPPICFoam-from-%g' % last
+        cmd = (['mpirun', '-np', str(ranks), 'scaledMPPICFoam', '-parallel']
+               if ranks > 1 else ['scaledMPPICFoam'])
+        with open(os.path.join(case, name), 'w') as log:
+            rc = subprocess.run(cmd, cwd=case, stdout=log,
+                                stderr=subprocess.STDOUT).returncode
+        if rc:
+            return rc, name
+    if ranks > 1:
+        with open(os.path.join(case, 'log.reconstructPar-newTimes'), 'a') as log:
+            rc = subprocess.run(['reconstructPar', '-newTimes'], cwd=case,
+                                stdout=log, stderr=subprocess.STDOUT).returncode
+        if rc:
+            return rc, 'log.reconstructPar-newTimes'
+    return 0, name
 
 
 ERGUN_WEN_YU = '''        ErgunWenYuDrag

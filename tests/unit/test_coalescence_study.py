@@ -26,7 +26,7 @@ def options(tmp_path, **kw):
              candidates=['tutorial'], time=10.0, statsFrom=3.0, window=2.0,
              fine=0.02, seeds=[1], runs=str(tmp_path / 'runs'),
              out=str(tmp_path / 'out'),
-             reportOnly=True, remeasure=False)
+             reportOnly=True, remeasure=False, ranks=1)
     a.update(kw)
     return argparse.Namespace(**a)
 

@@ -103,7 +103,9 @@ SUMMARY = ['case', 'candidate', 'grid', 'n_p', 'method', 'window_s',
            'right_eps_05_err',
            # what the v_p columns are from: the parcels' displacements, or
            # (runs made before solidsFields wrote those) their velocity
-           'vp_from']
+           'vp_from',
+           # the METIS ranks it ran on (kept before -ranks existed: 1)
+           'ranks']
 
 
 def height_tag(h):
@@ -175,7 +177,8 @@ class Case:
                   % (self.name, self.fine_from, self.case), flush=True)
             rc = fc.allrun(self.case, ['-' + a.variant, '-np', str(a.np),
                                        '-model', a.model, '-endTime',
-                                       repr(self.fine_from), '-noPlots'])
+                                       repr(self.fine_from), '-ranks',
+                                       str(a.ranks), '-noPlots'])
             if rc:
                 self.failed(rc, 'log.Allrun')
         for end, interval in ((self.fine_from, None), (a.time, a.fine)):
@@ -250,7 +253,12 @@ class Case:
                             'right_%s_%s_err' % (name, tag): re_})
         cpu, simulated = cumulative_over_parts(self.case, 'timeInfo',
                                                'cpuTime')
-        out['cpu_s_per_sim_s'] = cpu/simulated if simulated > 0 else None
+        # timeInfo is the master's CPU time; the other ranks spend about as
+        # much (MPI waits busily), so the run's is that times the ranks
+        ranks = max(1, fc.decomposed_ranks(self.case))
+        out['ranks'] = ranks
+        out['cpu_s_per_sim_s'] = (ranks*cpu/simulated if simulated > 0
+                                  else None)
         return out
 
     def remeasure(self):
@@ -298,6 +306,7 @@ def summary_row(r):
            for k in SUMMARY}
     row['outcome'] = r.get('outcome', 'ok')
     row['seed'] = r.get('seed', 1)      # kept before seeds were named: 1
+    row['ranks'] = r.get('ranks', 1)
     row['bubble_d_by_band'] = joined(r.get('bubble_d'))
     row['bubbles_by_band'] = joined(r.get('bubbles_by_band'))
     row['darton_by_band'] = joined(r.get('darton'))
@@ -356,6 +365,8 @@ def check(a):
                          'at least ten over its %g s' % (a.fine, a.window))
     if a.np < 1:
         raise UsageError('-np must be a positive whole number')
+    if getattr(a, 'ranks', 1) < 1:
+        raise UsageError('-ranks must be a positive whole number')
 
 
 def tutorial_n_p(bed):
