@@ -234,3 +234,27 @@ def test_the_summary_says_what_v_p_is_from(tmp_path):
     cs.run(a)
     rows = list(csv.DictReader(open(os.path.join(a.out, 'summary.csv'))))
     assert [r['vp_from'] for r in rows] == ['parcelVelocity', 'displacement']
+
+
+def test_a_measured_run_keeps_the_parcels_of_its_last_time_only(
+        tmp_path, monkeypatch):
+    """Once a run is measured and its result kept, the parcels of every
+    written time but the last are removed, the fields stay (what the
+    measures read, and what -remeasure reads again)."""
+    a = options(tmp_path, reportOnly=False)
+    case = cs.Case(a, 'tutorial')
+    for t in ('0', '8', '10'):
+        os.makedirs(os.path.join(case.case, t, 'lagrangian', 'kinematicCloud'))
+        open(os.path.join(case.case, t, 'alpha.air'), 'w').close()
+    monkeypatch.setattr(cs.Case, 'run', lambda self: None)
+    monkeypatch.setattr(cs.Case, 'measure', lambda self: dict(
+        case=self.name, candidate='tutorial', grid='28x200', n_p=1000,
+        method='similarity', bubble_d=[None]*5, grows=None,
+        growth_ratio=None))
+    monkeypatch.setattr(cs, 'plot', lambda out, results: None)
+    cs.run(a)
+    assert os.path.exists(case.kept)
+    assert [t for t in ('0', '8', '10') if os.path.isdir(
+        os.path.join(case.case, t, 'lagrangian'))] == ['10']
+    assert all(os.path.exists(os.path.join(case.case, t, 'alpha.air'))
+               for t in ('0', '8', '10'))

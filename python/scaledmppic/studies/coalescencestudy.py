@@ -403,6 +403,10 @@ def run(a):
         res = case.measure()
         res['outcome'] = 'ok'
         case.save(res)
+        # measured: the parcels of every time but the last go (the measures
+        # read fields only; the last time continues the run), a few GB a
+        # run on the paper's grid
+        sweep.prune_clouds(case.case)
         print('coalescenceStudy: %s: bubbles %s by fifth (m), grows %s '
               '(%.2f), core-annulus at 0.3 / 0.5 m %s / %s'
               % (case.name, joined(res['bubble_d'], 3), res['grows'],
