@@ -214,3 +214,29 @@ def test_the_reference_at_another_depth_against_its_seeds(tmp_path):
     deep_rows = [r for r in table if r['source'] == 'deep-np1']
     assert {r['parcels'] for r in deep_rows} == {'192935'}
     assert len([r for r in deep_rows if r['metric'] == 'axial_eps_s']) == 1
+
+
+def test_the_reference_at_a_quarter_step_against_the_half_step(tmp_path):
+    """np1.csv of a report folder measured against the n_p 1 at half its
+    step (its only n_p 1 run, at a fixed step, no adaptive seed): another
+    folder's n_p 1 at a quarter step against that run. By hand: the
+    half-step bed at eps_s 0.54 (height 0.105), the quarter-step one at
+    0.535 (0.1046): axial error 0.005, bed height 0.0004 m, one run each:
+    no spread of the reference's own and no interval."""
+    half, quarter = str(tmp_path / 'against-half'), str(tmp_path / 'quarter')
+    summary(half, [])
+    kept(half, 'none-np1-dt0.000329-seed1', 0.54, 0.105, 3.29e-4, 800.0,
+         seed=1)
+    summary(quarter, [])
+    kept(quarter, 'none-np1-dt0.0001645-seed1', 0.535, 0.1046, 1.645e-4,
+         1600.0, seed=1)
+    reference.write_np1(half, [quarter])
+    with open(os.path.join(half, 'np1.csv')) as f:
+        got = {(r['metric'], r['source']): r for r in csv.DictReader(f)}
+    at = got[('axial_eps_s', 'quarter')]
+    assert float(at['error']) == pytest.approx(0.005, rel=1e-6)
+    assert (at['step'], at['seeds'], at['error_90']) == ('fixed 0.0001645',
+                                                         '1', '')
+    assert float(got[('bed_height', 'quarter')]['error']) == \
+        pytest.approx(0.0004, rel=1e-6)
+    assert not [k for k in got if k[1] == 'against-half']

@@ -417,10 +417,15 @@ def reference_rows(out, folders, chosen):
     has it), then the n_p 1 runs of folders for which chosen(run) holds
     (the bed at another step, or another depth), grouped by step and parcel
     count, against the mean of out's adaptive n_p 1 runs (one seed: no
-    interval). A copy of one of out's own runs is skipped. The answer does
-    not move with what those runs change when their errors lie within the
-    seeds' own spread."""
-    adaptive = [r for r in np1_runs(out) if r.get('delta_t') is None]
+    interval); in a folder whose n_p 1 runs are all at one fixed step (a
+    report measured against the n_p 1 at half its step), against those.
+    A copy of one of out's own runs is skipped. The answer does not move
+    with what those runs change when their errors lie within the seeds'
+    own spread."""
+    own = np1_runs(out)
+    adaptive = [r for r in own if r.get('delta_t') is None]
+    if not adaptive and len({r.get('delta_t') for r in own}) == 1:
+        adaptive = own
     parcels = adaptive[0].get('parcels') if adaptive else None
     rows = []
     with open(os.path.join(out, 'summary.csv')) as f:
