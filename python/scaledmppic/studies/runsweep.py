@@ -259,7 +259,8 @@ def run(a):
     interrupted = sweep.run_all(todo, a.jobs, a.hours)
 
     results = [r.result() for r in runs if r.done()]
-    left = len(runs) - len(results)
+    missing = [r.label() for r in runs if not r.done()]
+    left = len(missing)
     settings = dict(variant=variant, models=a.models, ranks=a.ranks,
                     jobs=a.jobs, cores=os.cpu_count(), bed=a.bed)
     if a.bed in REFERENCE_BEDS:
@@ -290,6 +291,9 @@ def run(a):
         print('validation: report in %s (report.md, CSV, PNG) over %d '
               'completed runs' % (a.out, len(results)))
     if left:
-        print('validation: %d run(s) not completed; the same command '
-              'continues them' % left)
+        # named, so that a folder kept with fewer seeds of one n_p (one
+        # n_p 1 seed) says what it lacks
+        print('validation: %d run(s) not completed (%s%s); the same command '
+              'continues them' % (left, ', '.join(missing[:4]),
+                                  ', ...' if left > 4 else ''))
     return 130 if interrupted else 0
