@@ -423,10 +423,11 @@ def reference_rows(out, folders, chosen):
     with what those runs change when their errors lie within the seeds'
     own spread."""
     own = np1_runs(out)
-    adaptive = [r for r in own if r.get('delta_t') is None]
-    if not adaptive and len({r.get('delta_t') for r in own}) == 1:
-        adaptive = own
-    parcels = adaptive[0].get('parcels') if adaptive else None
+    # what out's own report is measured against
+    measured_against = [r for r in own if r.get('delta_t') is None]
+    if not measured_against and len({r.get('delta_t') for r in own}) == 1:
+        measured_against = own
+    parcels = measured_against[0].get('parcels') if measured_against else None
     rows = []
     with open(os.path.join(out, 'summary.csv')) as f:
         for r in csv.DictReader(f):
@@ -438,13 +439,13 @@ def reference_rows(out, folders, chosen):
                                  **{COST: r[COST]}, outcome=r['outcome'],
                                  source=os.path.basename(
                                      os.path.normpath(out))))
-    if not adaptive:
+    if not measured_against:
         return rows
-    ref = Reference(adaptive)
+    ref = Reference(measured_against)
     for folder in folders:
         groups = {}
         for r in np1_runs(folder):
-            if chosen(r) and not any(same_run(r, a) for a in adaptive):
+            if chosen(r) and not any(same_run(r, a) for a in measured_against):
                 groups.setdefault((r.get('delta_t') or 0, r.get('parcels')),
                                   []).append(r)
         for (dt, n), runs in sorted(groups.items()):

@@ -289,11 +289,7 @@ class Run:
                                'it end or kill it, then continue the sweep'
                                % (self.label(), self.case,
                                   ', '.join(map(str, running))))
-        written = time_dirs(self.case) if resumed else []
-        processor0 = os.path.join(self.case, 'processor0')
-        if resumed and os.path.isdir(processor0):
-            written += time_dirs(processor0)
-        if resumed and not any(float(t) > 0 for t in written):
+        if resumed and not fc.has_run(self.case):
             shutil.rmtree(self.case)       # stopped before its first write
             resumed = False
         if not resumed:
