@@ -91,6 +91,19 @@ def test_allrun_time_step_option(tmp_path):
         assert rc != 0 and '-deltaT needs a time step in s' in text, text
 
 
+def test_a_variant_brings_its_own_n_p_and_np_overrides_it(tmp_path):
+    """The variant's nParticle (the full one's: the paper's largest n_p) is
+    what Allrun runs without -np; -np wins over it."""
+    for name, args, n_p in (('own', [], 500), ('option', ['-np', '700'], 700)):
+        case = allrun(tmp_path, 'bubblingBed1', '-endTime', '0.002',
+                      '-noPlots', *args, name=name,
+                      settings={'quick/nParticle': 500})
+        out = open(os.path.join(case, 'log.Allrun')).read()
+        assert 'n_p %d, scalingModel' % n_p in out, out
+        log = open(os.path.join(case, 'log.scaledMPPICFoam')).read()
+        assert re.search(r'n_p\s+= %d \.\. %d' % (n_p, n_p), log), name
+
+
 def test_parallel_agrees_with_serial(tmp_path):
     """2 METIS ranks against 1 on bed 1 (quick grid, 0.4 s, averages over
     the last 0.2 s): the same parcels and mass, and a time-averaged axial

@@ -183,6 +183,20 @@ def case_setting(case, key):
                  % (os.path.basename(sys.argv[0]), key, case))
 
 
+def variant_setting(case, variant, key):
+    """A number of the variant dictionary (quick, full) of a case's
+    system/caseSettings, or None when the variant does not set it (it keeps
+    the case's own)."""
+    text = open(os.path.join(case, 'system', 'caseSettings')).read()
+    m = re.search(r'(?ms)^%s\b[^{;]*\{(.*?)^\}' % re.escape(variant), text)
+    if not m:
+        sys.exit('%s: no %s variant in %s/system/caseSettings'
+                 % (os.path.basename(sys.argv[0]), variant, case))
+    n = re.search(r'(?m)^\s*%s\s+([-+0-9.eE]+)\s*;' % re.escape(key),
+                  m.group(1))
+    return float(n.group(1)) if n else None
+
+
 def time_dirs(case, t0=None, t1=None):
     """Names of the case's time folders with t0 <= t <= t1, in time order
     (a folder whose name is not a number, e.g. <time>.incomplete, is not a

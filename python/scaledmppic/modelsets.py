@@ -179,6 +179,18 @@ def set_every(path, key, value, old=None):
     open(path, 'w').write(text)
 
 
+def two_phase_hd(case):
+    """The sub-grid drag: the EMMS/bubbling drag's H_d by the two-phase
+    theory, the table of the tutorial's constant/HdTwoPhase (bin/HdTwoPhase),
+    instead of H_d 1."""
+    if not os.path.isfile(os.path.join(case, 'constant', 'HdTwoPhase')):
+        sys.exit('no constant/HdTwoPhase in %s: write it with bin/HdTwoPhase'
+                 % case)
+    replace_once(cloud_properties(case),
+                 'type            constant;\n                value           1;',
+                 '#include "HdTwoPhase"')
+
+
 def alpha_packed(case, value=0.65):
     """Every particle stress's alphaPacked at value (Goldschmidt's 0.65;
     the tutorials: 0.6)."""

@@ -14,11 +14,20 @@ import pytest
 from scaledmppic.commands import UsageError
 from scaledmppic.studies import coalescencestudy as cs
 
+CHOSEN = cs.CHOSEN_RUNS     # before the fixture below empties it
+
 ASKED = ['case', 'candidate', 'grid', 'n_p', 'method', 'window_s',
          'bubble_d_by_band', 'central_share', 'core_vp_03', 'core_vp_03_err',
          'wall_vp_03', 'wall_vp_03_err', 'core_vp_05', 'core_vp_05_err',
          'wall_vp_05', 'wall_vp_05_err', 'bed_height', 'p_rms',
          'cpu_s_per_sim_s']
+
+
+@pytest.fixture(autouse=True)
+def no_chosen_runs(monkeypatch):
+    """The made-up results here are not the chosen set's runs (its own
+    tests name them)."""
+    monkeypatch.setattr(cs, 'CHOSEN_RUNS', ())
 
 
 def options(tmp_path, **kw):
@@ -65,6 +74,30 @@ def test_the_summary_has_the_asked_columns_in_order(tmp_path):
     assert body[1]['bubble_d_by_band'] == ';0.02;0.021;;0.03'
     assert body[2]['darton_by_band'] == '0.01;0.024;0.035;0.046;0.057'
     assert body[0]['bubbles_by_band'] == '0;3;5;4;2'
+
+
+def test_the_chosen_set_is_its_runs_again_last(tmp_path, monkeypatch):
+    """The set chosen at the end is a row of its own, 'chosen', with the
+    figures of the run that measured it; the other rows stay as they are."""
+    a = options(tmp_path)
+    kept(a.out, 'tutorial', 1000, [None, 0.02, 0.021, None, 0.03])
+    kept(a.out, 'isotropy', 1000, [None, 0.021, 0.022, 0.024, 0.026])
+    monkeypatch.setattr(cs, 'CHOSEN_RUNS',
+                        ('bed1-quick-similarity-np1000-isotropy',))
+    cs.run(a)
+    body = list(csv.DictReader(open(os.path.join(a.out, 'summary.csv'))))
+    assert [r['candidate'] for r in body] == ['tutorial', 'isotropy',
+                                              'chosen']
+    assert body[2]['case'] == 'bed1-quick-similarity-np1000-isotropy'
+    assert dict(body[2], candidate='isotropy') == body[1]
+
+
+def test_every_chosen_run_is_a_kept_run_of_the_tutorial_s_set():
+    runs = os.path.join(cs.ROOT, 'validation', 'report', 'coalescence',
+                        'runs')
+    for name in CHOSEN:
+        r = json.load(open(os.path.join(runs, name, 'result.json')))
+        assert r['candidate'] == 'tutorial' and r['outcome'] == 'ok', name
 
 
 def test_no_kept_result_is_said(tmp_path):
@@ -163,6 +196,13 @@ def test_the_default_n_p_is_the_tutorial_s_own(tmp_path):
         cs.run(a)
     assert a.np == 4000
     assert cs.Case(a, 'tutorial', 1).name == 'bed2-quick-similarity-np4000-tutorial'
+    # the paper's grid: the full variant's own n_p, as its Allrun runs it
+    assert (cs.tutorial_n_p('1', 'full'), cs.tutorial_n_p('2', 'full')) == (
+        100, 400)
+    a = options(tmp_path, variant='full', np=None)
+    with pytest.raises(SystemExit):
+        cs.run(a)
+    assert a.np == 100
 
 
 def test_the_summary_states_each_row_s_slowest_rise():
@@ -258,3 +298,32 @@ def test_a_measured_run_keeps_the_parcels_of_its_last_time_only(
         os.path.join(case.case, t, 'lagrangian'))] == ['10']
     assert all(os.path.exists(os.path.join(case.case, t, 'alpha.air'))
                for t in ('0', '8', '10'))
+
+
+def test_a_measured_run_keeps_its_snapshots_beside_its_result(
+        tmp_path, monkeypatch):
+    """bedProfiles' snapshots.png of the run goes to the kept folder; a
+    run it cannot draw keeps its result and says why it has no picture."""
+    a = options(tmp_path, reportOnly=False, seeds=[1, 2])
+    monkeypatch.setattr(cs.Case, 'run', lambda self: os.makedirs(
+        self.case, exist_ok=True))
+    monkeypatch.setattr(cs.Case, 'measure', lambda self: dict(
+        case=self.name, candidate='tutorial', grid='28x200', n_p=1000,
+        method='similarity', bubble_d=[None]*5, grows=None,
+        growth_ratio=None))
+    monkeypatch.setattr(cs, 'plot', lambda out, results: None)
+
+    def draw(b):
+        if b.case.endswith('seed2'):
+            raise SystemExit('bedProfiles: no time averages at 10')
+        os.makedirs(os.path.join(b.case, 'profiles'))
+        open(os.path.join(b.case, 'profiles', 'snapshots.png'), 'w').write(
+            'eps_s at %d times' % b.snapshots)
+    monkeypatch.setattr(cs.bedprofiles, 'run', draw)
+    cs.run(a)
+    one, two = cs.Case(a, 'tutorial', 1), cs.Case(a, 'tutorial', 2)
+    kept = os.path.join(os.path.dirname(one.kept), 'snapshots.png')
+    assert open(kept).read() == 'eps_s at 6 times'
+    assert os.path.exists(two.kept)
+    assert not os.path.exists(os.path.join(os.path.dirname(two.kept),
+                                           'snapshots.png'))

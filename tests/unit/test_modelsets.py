@@ -161,6 +161,21 @@ def test_the_drag_exponent_changes_once_and_names_an_edited_case(bed1):
     assert 'WenYuExponent' in str(e.value) and 'cloudProperties' in str(e.value)
 
 
+def test_the_sub_grid_drag_includes_the_two_phase_table(bed1):
+    ms.two_phase_hd(bed1)
+    t = text(bed1, 'constant', 'cloudProperties')
+    block = re.search(r'HdModel\s*\{([^{}]*)\}', t).group(1)
+    assert re.search(r'(?m)^\s*#include "HdTwoPhase"', block)
+    assert not re.search(r'(?m)^\s*(type\s+constant|value\s)', block)
+    with pytest.raises(SystemExit) as e:
+        ms.two_phase_hd(bed1)                    # already changed
+    assert 'cloudProperties' in str(e.value)
+    os.remove(os.path.join(bed1, 'constant', 'HdTwoPhase'))
+    with pytest.raises(SystemExit) as e:
+        ms.two_phase_hd(bed1)                    # no table to include
+    assert 'HdTwoPhase' in str(e.value)
+
+
 def test_the_mirrored_mesh_is_the_same_block_turned_about_the_vertical(bed1):
     """Vertex i of the turned block is vertex i of the tutorial's at x ->
     width - x, z -> depth - z (a rotation: the block stays right-handed),

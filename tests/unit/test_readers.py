@@ -207,3 +207,41 @@ def test_the_solids_flux_is_the_displacements_where_written(tmp_path):
     (t / 'kinematicCloud:alphasUDisplacementMean').write_text('')
     assert (rm.solids_flux_field(str(tmp_path), '5')
             == 'kinematicCloud:alphasUDisplacement')
+
+
+def test_a_variant_s_own_setting_or_none(tmp_path):
+    write(str(tmp_path/'system'/'caseSettings'),
+          'nx 28;\nquick  // coarse\n{\n    nx 28;\n}\n'
+          'full            // the paper\'s grid\n{\n    nx 70;\n'
+          '    nParticle       400;   // its own n_p\n}\n')
+    assert foamio.variant_setting(str(tmp_path), 'full', 'nParticle') == 400
+    assert foamio.variant_setting(str(tmp_path), 'quick', 'nParticle') is None
+    assert foamio.variant_setting(str(tmp_path), 'quick', 'nx') == 28
+    with pytest.raises(SystemExit) as e:
+        foamio.variant_setting(str(tmp_path), 'fine', 'nx')
+    assert 'no fine variant' in str(e.value)
+
+
+@pytest.mark.parametrize('bed', ['bubblingBed1', 'bubblingBed2'])
+def test_the_paper_s_grid_holds_a_dozen_parcels_a_cell(bed):
+    """The full variant's own n_p puts about 12 parcels in a packed cell
+    (alphaS/phi_1, phi_1 = n_p V_p / V_cell on the paper's cells), what bed
+    1 bubbled at there, well within the supported phi_1 0.2; the case's own
+    n_p (the quick grid's) would fill more than 0.2."""
+    case = os.path.join(sweep.ROOT, 'tutorials', bed)
+    d = foamio.particle_diameter(case)
+    s = lambda key: foamio.case_setting(case, key)
+    cell = (s('width')/foamio.variant_setting(case, 'full', 'nx')
+            * s('height')/foamio.variant_setting(case, 'full', 'ny')
+            * s('depth'))
+    fill = lambda n_p: n_p*3.141592653589793/6*d**3/cell
+    own = foamio.dict_number(os.path.join(case, 'constant',
+                                          'cloudProperties'), 'nParticle')
+    full = foamio.variant_setting(case, 'full', 'nParticle')
+    packed = foamio.dict_number(os.path.join(case, 'system', 'packedBedDict'),
+                                'alphaS')
+    print('%s: n_p %g fills phi_1 %.3f, %.1f parcels a packed cell; n_p %g '
+          'fills %.3f' % (bed, full, fill(full), packed/fill(full), own,
+                          fill(own)))
+    assert 11 <= packed/fill(full) <= 13
+    assert fill(full) <= 0.2 < fill(own)

@@ -7,17 +7,19 @@ import argparse
 import csv
 import json
 import os
+import shutil
 import subprocess
 
 import numpy as np
 
 from .. import ROOT
+from .. import bedprofiles
 from .. import foamcase as fc
 from .. import modelsets as ms
 from .. import runmeasures as rm
 from ..commands import UsageError
 from ..foamio import (case_setting, cumulative_over_parts, dict_number,
-                      read_verdict, time_dirs)
+                      read_verdict, time_dirs, variant_setting)
 from . import sweep
 
 HERE = os.path.join(ROOT, 'validation')
@@ -42,6 +44,7 @@ CANDIDATES = {
     'pSolid100': lambda case: ms.solid_stress(case, pSolid=100),
     'beta3': lambda case: ms.solid_stress(case, beta=3),
     'WenYu2.65': ms.drag_exponent,
+    'HdTwoPhase': ms.two_phase_hd,
     'mirroredMesh': ms.mirrored_mesh,
     'cellGasVelocity': ms.cell_gas_velocity,
     'evenDualSolids': ms.even_dual_solids,
@@ -289,6 +292,20 @@ class Case:
         os.makedirs(os.path.dirname(self.kept), exist_ok=True)
         json.dump(res, open(self.kept, 'w'), indent=1)
 
+    def keep_snapshots(self):
+        """The run's eps_s at six written times towards its end
+        (bin/bedProfiles' snapshots.png), kept beside its result: what the
+        bubbles look like, where the figures say how large."""
+        try:
+            bedprofiles.run(argparse.Namespace(case=self.case, snapshots=6))
+        except (SystemExit, OSError, ValueError) as e:
+            print('coalescenceStudy: %s: no snapshots kept (%s)'
+                  % (self.name, e), flush=True)
+            return
+        shutil.copy(os.path.join(self.case, 'profiles', 'snapshots.png'),
+                    os.path.join(os.path.dirname(self.kept),
+                                 'snapshots.png'))
+
 
 def joined(values, digits=4):
     """Figures ;-separated, bottom to top ('' for a band without any)."""
@@ -345,6 +362,17 @@ def kept_results(out):
                                       r.get('seed', 1)))
 
 
+# The set chosen at the end, as the runs that measured it, one for each bed
+# and grid: no candidate met the measure (bubbles growing 1.5 times with
+# the core-annulus beyond twice its errors in one run), so the tutorials
+# keep their own set (README, "Validation"); on the paper's grid at the
+# full variant's own n_p (100: there n_p 400 hardly bubbled). summary.csv
+# repeats these runs' rows last, as the candidate 'chosen'.
+CHOSEN_RUNS = ('bed1-quick-similarity-np1000-tutorial',
+               'bed2-quick-similarity-np4000-tutorial',
+               'bed1-full-similarity-np100-tutorial-stats2.5-5s')
+
+
 def write_summary(out, results):
     path = os.path.join(out, 'summary.csv')
     with open(path, 'w', newline='') as f:
@@ -352,6 +380,9 @@ def write_summary(out, results):
         w.writeheader()
         for r in results:
             w.writerow(summary_row(r))
+        for r in results:
+            if r['case'] in CHOSEN_RUNS:
+                w.writerow(dict(summary_row(r), candidate='chosen'))
     return path
 
 
@@ -369,16 +400,21 @@ def check(a):
         raise UsageError('-ranks must be a positive whole number')
 
 
-def tutorial_n_p(bed):
-    """The bed's tutorial's own n_p (its initial bed's nParticle)."""
-    return int(dict_number(os.path.join(sweep.tutorial_dir(bed), 'constant',
-                                        'cloudProperties'), 'nParticle'))
+def tutorial_n_p(bed, variant='quick'):
+    """The n_p the bed's tutorial runs its variant at, as its Allrun: the
+    variant's nParticle, else its initial bed's."""
+    tutorial = sweep.tutorial_dir(bed)
+    n_p = variant_setting(tutorial, variant, 'nParticle')
+    if n_p is None:
+        n_p = dict_number(os.path.join(tutorial, 'constant',
+                                       'cloudProperties'), 'nParticle')
+    return int(n_p)
 
 
 def run(a):
     """validation/coalescenceStudy: what the command does with its options a."""
     if a.np is None:
-        a.np = tutorial_n_p(a.bed)
+        a.np = tutorial_n_p(a.bed, a.variant)
     check(a)
     os.makedirs(a.out, exist_ok=True)
     for c, seed in [(c, s) for c in a.candidates for s in a.seeds]:
@@ -403,6 +439,7 @@ def run(a):
         res = case.measure()
         res['outcome'] = 'ok'
         case.save(res)
+        case.keep_snapshots()
         # measured: the parcels of every time but the last go (the measures
         # read fields only; the last time continues the run), a few GB a
         # run on the paper's grid
