@@ -475,8 +475,11 @@ def plot(out, results):
             grids.append(r['grid'])
     if not grids:
         return
-    fig, axes = plt.subplots(1, len(grids), figsize=(5.5*len(grids), 4.5),
-                             squeeze=False)
+    # the legends go below the panels, where they hide no line: room for
+    # the longest, two columns of entries
+    most = max(sum(1 for r in results if r['grid'] == g) for g in grids)
+    fig, axes = plt.subplots(1, len(grids), squeeze=False,
+                             figsize=(5.5*len(grids), 4.5 + 0.1*(most + 1)))
     colours = plt.get_cmap('tab20').colors
     for ax, grid in zip(axes[0], grids):
         runs = [r for r in results if r['grid'] == grid]
@@ -504,6 +507,7 @@ def plot(out, results):
         ax.set_xlabel('height of the fifth of the bed (m)')
         ax.set_ylabel('median bubble diameter (cm)')
         ax.set_ylim(bottom=0)
-        ax.legend(fontsize=6.5, ncol=2 if len(runs) > 8 else 1)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, 'bubble-diameter.png'), dpi=100)
+        ax.legend(fontsize=6.5, ncol=2, loc='upper left',
+                  bbox_to_anchor=(0, -0.15))
+    fig.savefig(os.path.join(out, 'bubble-diameter.png'), dpi=100,
+                bbox_inches='tight')
