@@ -4,8 +4,8 @@
 # License: GPL-3.0-or-later (see LICENSE)
 # -----------------------------------------------------------------------------
 import os
-import subprocess
 from .. import foamcase as fc
+from .. import foamio
 from . import sweep
 from . import sweepreport
 from . import reference
@@ -52,12 +52,14 @@ REFERENCE_BEDS = ('reference', 'referenceWide')
 
 
 def variant_setting(bed, variant, key):
-    """A value of the tutorial's quick or full variant (caseSettings)."""
+    """A value of the tutorial's quick or full variant (caseSettings; a
+    ValueError naming it when the variant does not set it)."""
     case = sweep.tutorial_dir(bed)
-    out = subprocess.run(['foamDictionary', '-entry', '%s/%s' % (variant, key),
-                          '-value', os.path.join(case, 'system', 'caseSettings')],
-                         check=True, capture_output=True, text=True).stdout
-    return float(out.split()[0])
+    value = foamio.variant_setting(case, variant, key)
+    if value is None:
+        raise ValueError('%s missing in the %s variant of %s/system/'
+                         'caseSettings' % (key, variant, case))
+    return value
 
 
 def case_runs(runs, case):
